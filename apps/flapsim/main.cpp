@@ -1,0 +1,40 @@
+// flapsim command line: one subcommand per tool (ARCHITECTURE.md §4).
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/io/run_directory.hpp"
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("flapsim");
+  logger->set_pattern("flapsim: %^%l%$: %v");
+  spdlog::set_default_logger(logger);
+
+  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing, QS aerodynamics)"};
+  app.set_version_flag("--version", flapsim::io::version());
+  app.require_subcommand(1);
+  flapsim::cli::register_wing(app);
+  flapsim::cli::register_sweep(app);
+  flapsim::cli::register_plot(app);
+  // --quiet lowers the log level before any callback runs.
+  app.parse_complete_callback([&app] {
+    for (auto* sub : app.get_subcommands())
+      if (sub->get_option("--quiet")->as<bool>()) spdlog::set_level(spdlog::level::warn);
+  });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const flapsim::Error& e) {
+    std::fprintf(stderr, "\nflapsim: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nflapsim: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

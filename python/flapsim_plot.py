@@ -1,0 +1,357 @@
+"""Plot the results of a flapsim run or sweep.
+
+Usage: flapsim_plot.py RUN_DIR [--out DIR]
+
+A single-wing run directory holds ``timeseries.csv`` (SI columns named
+``name[unit]``) and ``summary.json``; it gives angles.png, forces.png,
+lift_components.png, moments.png and power.png, in plotting units (ms, deg,
+mN, uN*m, mW). A sweep directory holds ``sweep.csv``; it gives sweep.png.
+PNGs go to RUN_DIR/plots unless --out is given; each path written is printed.
+Bad input ends with a one-line ``flapsim plot: <reason>`` on stderr.
+"""
+
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
+import numpy as np  # noqa: E402
+
+STANDARD_GRAVITY = 9.80665  # m/s^2, converts mean_lift[mg] to newtons
+
+# SI unit -> (factor, plotting unit)
+DISPLAY_UNITS = {
+    "s": (1e3, "ms"),
+    "rad": (180.0 / math.pi, "deg"),
+    "N": (1e3, "mN"),
+    "N*m": (1e6, "µN·m"),
+    "W": (1e3, "mW"),
+}
+
+LIFT_COMPONENTS = ("lift_trans[N]", "lift_rot1[N]", "lift_rot2[N]", "lift_add[N]")
+PITCH_COMPONENTS = tuple(
+    f"tau_aero_pitch_{part}[N*m]" for part in ("trans", "rot1", "rot2", "add")
+)
+
+# Columns that start the results part of sweep.csv; the columns before the
+# first of them are the varied keys.
+SWEEP_RESULT_COLUMNS = {
+    "mean_lift[N]", "mean_lift[mg]", "mean_power[W]", "pitch_amplitude[rad]", "status",
+}
+
+
+class PlotError(Exception):
+    """Bad input, reported to the user as a one-line message."""
+
+
+class Panel:
+    """One axes of a time-series figure.
+
+    ``columns`` are drawn if present, ``total`` (if present) as a thick black
+    line; ``mean`` names a summary result drawn as a dashed line over the
+    shaded averaging window.
+    """
+
+    def __init__(self, quantity, columns, total=None, mean=None):
+        self.quantity = quantity
+        self.columns = columns
+        self.total = total
+        self.mean = mean
+
+    def present(self, series):
+        return [c for c in (*self.columns, self.total) if c in series]
+
+
+class Figure:
+    """A time-series PNG; written only if one of ``requires`` (default: any
+    panel column) is present."""
+
+    def __init__(self, filename, title, panels, requires=None):
+        self.filename = filename
+        self.title = title
+        self.panels = panels
+        self.requires = requires
+
+    def wanted(self, series):
+        if self.requires is not None:
+            return any(c in series for c in self.requires)
+        return any(panel.present(series) for panel in self.panels)
+
+
+TIMESERIES_FIGURES = (
+    Figure("angles.png", "Wing angles",
+           [Panel("angle", ("phi[rad]", "theta[rad]"))]),
+    Figure("forces.png", "Aerodynamic forces",
+           [Panel("lift", ("lift[N]", "lift_total[N]"), mean="mean_lift[N]"),
+            Panel("drag", ("drag[N]",))]),
+    Figure("lift_components.png", "Lift components",
+           [Panel("lift", LIFT_COMPONENTS, total="lift[N]")],
+           requires=LIFT_COMPONENTS),
+    Figure("moments.png", "Moments",
+           [Panel("pitching moment", PITCH_COMPONENTS, total="tau_aero_pitch[N*m]"),
+            Panel("torque", ("tau_hinge[N*m]", "tau_drive[N*m]"))]),
+    Figure("power.png", "Drive power",
+           [Panel("power", ("power[W]",), mean="mean_power[W]")]),
+)
+
+
+# ----------------------------------------------------------------- input ---
+
+def split_name(column):
+    """'lift[N]' -> ('lift', 'N'); a column without unit gets ''."""
+    name, bracket, unit = column.partition("[")
+    return (name, unit.rstrip("]")) if bracket else (column, "")
+
+
+def axis_label(quantity, unit):
+    return f"{quantity} [{unit}]" if unit else quantity
+
+
+def display(column):
+    """(factor, plotting unit) for a column; unknown units are left as they are."""
+    unit = split_name(column)[1]
+    return DISPLAY_UNITS.get(unit, (1.0, unit))
+
+
+def read_table(path):
+    """Read a CSV file into (header, rows); each row is (line number, fields)."""
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as f:
+            reader = csv.reader(f)
+            lines = [(reader.line_num, row) for row in reader if row]
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise PlotError(f"{path}: {e}") from e
+    if not lines:
+        raise PlotError(f"{path}: file is empty")
+    header = [name.strip() for name in lines[0][1]]
+    duplicates = sorted({name for name in header if header.count(name) > 1})
+    if duplicates:
+        raise PlotError(f"{path}: duplicate column {duplicates[0]}")
+    rows = lines[1:]
+    if not rows:
+        raise PlotError(f"{path}: no data rows")
+    for line, fields in rows:
+        if len(fields) != len(header):
+            raise PlotError(
+                f"{path}:{line}: expected {len(header)} fields, got {len(fields)}")
+    return header, rows
+
+
+def numeric_columns(path, header, rows, columns):
+    """Parse the named columns of ``rows`` into float arrays."""
+    arrays = {}
+    for column in columns:
+        index = header.index(column)
+        values = []
+        for line, fields in rows:
+            try:
+                values.append(float(fields[index]))
+            except ValueError:
+                raise PlotError(f"{path}:{line}: non-numeric value "
+                                f"{fields[index]!r} in column {column}") from None
+        arrays[column] = np.array(values)
+    return arrays
+
+
+def require_column(path, header, column):
+    if column not in header:
+        raise PlotError(f"{path}: missing column {column}")
+
+
+def read_timeseries(path):
+    header, rows = read_table(path)
+    require_column(path, header, "t[s]")
+    return numeric_columns(path, header, rows, header)
+
+
+def finite_number(value):
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and math.isfinite(value))
+
+
+def read_summary(path):
+    """Return (case name or None, numeric results, averaging window or None).
+
+    The averaging window is looked up in "results" and, failing that, at the
+    top level of the summary. Null or non-finite results count as absent.
+    """
+    if not path.exists():
+        return None, {}, None
+    try:
+        summary = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise PlotError(f"{path}: {e}") from e
+    if not isinstance(summary, dict):
+        raise PlotError(f"{path}: expected a JSON object")
+    results = summary.get("results", {})
+    if not isinstance(results, dict):
+        raise PlotError(f"{path}: \"results\" is not an object")
+
+    case = summary.get("case")
+    name = case.get("name") if isinstance(case, dict) else None
+    name = str(name) if name is not None else None
+
+    numbers = {}
+    for key in ("mean_lift[N]", "mean_lift[mg]", "mean_power[W]"):
+        value = results.get(key)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise PlotError(f"{path}: results.{key} is not a number")
+        if math.isfinite(value):
+            numbers[key] = float(value)
+    if "mean_lift[N]" not in numbers and "mean_lift[mg]" in numbers:
+        numbers["mean_lift[N]"] = numbers["mean_lift[mg]"] * 1e-6 * STANDARD_GRAVITY
+
+    window = results.get("averaging_window[s]", summary.get("averaging_window[s]"))
+    if window is not None:
+        if not (isinstance(window, list) and len(window) == 2
+                and all(finite_number(v) for v in window)):
+            raise PlotError(f"{path}: averaging_window[s] is not [t0, t1]")
+        window = (float(window[0]), float(window[1]))
+    return name, numbers, window
+
+
+def read_sweep(path):
+    """Return (varied columns, arrays of the ok rows) from sweep.csv."""
+    header, rows = read_table(path)
+    first_result = next((i for i, c in enumerate(header) if c in SWEEP_RESULT_COLUMNS),
+                        len(header))
+    varied = header[:first_result]
+    if not varied:
+        raise PlotError(f"{path}: no varied columns before the result columns")
+    require_column(path, header, "mean_lift[mg]")
+    if "status" in header:
+        status = header.index("status")
+        rows = [(line, fields) for line, fields in rows
+                if fields[status].strip() == "ok"]
+        if not rows:
+            raise PlotError(f"{path}: no row with status ok")
+    wanted = [*varied, "mean_lift[mg]"]
+    if "mean_power[W]" in header:
+        wanted.append("mean_power[W]")
+    return varied, numeric_columns(path, header, rows, wanted)
+
+
+# ------------------------------------------------------------------ plots ---
+
+def draw_panel(ax, panel, series, results, window):
+    t_ms = series["t[s]"] * DISPLAY_UNITS["s"][0]
+    columns = panel.present(series)
+    factor, unit = display(columns[0])
+    for column in columns:
+        style = {"color": "black", "lw": 1.8} if column == panel.total else {"lw": 1.2}
+        ax.plot(t_ms, series[column] * display(column)[0],
+                label=split_name(column)[0], **style)
+    mean = results.get(panel.mean)
+    if mean is not None:
+        ax.axhline(mean * factor, color="tab:red", ls="--", lw=1.2,
+                   label=f"mean {panel.quantity} = {mean * factor:.3g} {unit}")
+        if window is not None:
+            t0, t1 = (t * DISPLAY_UNITS["s"][0] for t in window)
+            ax.axvspan(t0, t1, color="0.5", alpha=0.12, lw=0, label="averaging window")
+    ax.set_ylabel(axis_label(panel.quantity, unit))
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+
+
+def timeseries_figure(figure, series, case, results, window):
+    panels = [panel for panel in figure.panels if panel.present(series)]
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
+                             figsize=(9.0, 1.0 + 3.0 * len(panels)))
+    for ax, panel in zip(axes[:, 0], panels):
+        draw_panel(ax, panel, series, results, window)
+    axes[-1, 0].set_xlabel("t [ms]")
+    fig.suptitle(f"{figure.title} — {case}" if case else figure.title)
+    fig.tight_layout()
+    return fig
+
+
+def sweep_groups(varied, data):
+    """Yield (label, row indices sorted by the first varied column) for each
+    distinct combination of the other varied columns."""
+    groups = {}
+    for i, key in enumerate(zip(*(data[c] for c in varied[1:]))):
+        groups.setdefault(key, []).append(i)
+    x = data[varied[0]]
+    for key in sorted(groups):
+        label = ", ".join(f"{v:g}" for v in key)
+        yield label, sorted(groups[key], key=lambda i: x[i])
+
+
+def sweep_figure(varied, data):
+    results = [("mean_lift[mg]", 1.0, "mg")]
+    if "mean_power[W]" in data:
+        results.append(("mean_power[W]", DISPLAY_UNITS["W"][0], "mW"))
+    fig, axes = plt.subplots(len(results), 1, sharex=True, squeeze=False,
+                             figsize=(9.0, 1.0 + 3.0 * len(results)))
+    x = data[varied[0]]
+    for ax, (column, factor, unit) in zip(axes[:, 0], results):
+        for label, rows in sweep_groups(varied, data):
+            ax.plot(x[rows], data[column][rows] * factor, "o-", ms=4, label=label or None)
+        ax.set_ylabel(axis_label(split_name(column)[0], unit))
+        ax.grid(True, alpha=0.3)
+    if len(varied) > 1:
+        title = ", ".join(axis_label(*split_name(c)) for c in varied[1:])
+        axes[0, 0].legend(title=title, fontsize="small", title_fontsize="small",
+                          loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    axes[-1, 0].set_xlabel(axis_label(*split_name(varied[0])))
+    fig.suptitle(f"Sweep over {split_name(varied[0])[0]}")
+    fig.tight_layout()
+    return fig
+
+
+def save(fig, path):
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+    return path
+
+
+def make_plots(run_dir, out_dir):
+    """Read RUN_DIR, then write its figures into out_dir; yield each path."""
+    timeseries_csv = run_dir / "timeseries.csv"
+    sweep_csv = run_dir / "sweep.csv"
+    if not (timeseries_csv.is_file() or sweep_csv.is_file()):
+        raise PlotError(f"{run_dir}: neither timeseries.csv nor sweep.csv found")
+
+    series = sweep = None
+    if timeseries_csv.is_file():
+        series = read_timeseries(timeseries_csv)
+        case, results, window = read_summary(run_dir / "summary.json")
+    if sweep_csv.is_file():
+        sweep = read_sweep(sweep_csv)
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if series is not None:
+        for figure in TIMESERIES_FIGURES:
+            if figure.wanted(series):
+                fig = timeseries_figure(figure, series, case, results, window)
+                yield save(fig, out_dir / figure.filename)
+    if sweep is not None:
+        yield save(sweep_figure(*sweep), out_dir / "sweep.png")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description="Plot a flapsim run or sweep.")
+    parser.add_argument("run_dir", type=Path, metavar="RUN_DIR")
+    parser.add_argument("--out", type=Path, metavar="DIR",
+                        help="output folder (default: RUN_DIR/plots)")
+    args = parser.parse_args(argv)
+    try:
+        for path in make_plots(args.run_dir, args.out or args.run_dir / "plots"):
+            print(path)
+    except (PlotError, OSError) as e:
+        print(f"flapsim plot: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,24 @@
+add_library(flapsim
+  aero/blade_elements.cpp
+  aero/planform.cpp
+  aero/qs_coefficients.cpp
+  aero/qs_wing.cpp
+  config/node.cpp
+  config/wing_case.cpp
+  control/profile.cpp
+  core/units.cpp
+  integrate/schemes.cpp
+  io/csv_recorder.cpp
+  io/run_directory.cpp
+  io/wing_run.cpp
+  wing/pitch_dynamics.cpp
+  wing/simulate.cpp
+  wing/sweep.cpp
+  wing/wing_sample.cpp
+)
+target_include_directories(flapsim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(flapsim PRIVATE ${UDUNITS2_INCLUDE_DIR})
+target_compile_definitions(flapsim PRIVATE FLAPSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(flapsim
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::headers
+  PRIVATE flapsim_warnings GSL::gsl ${UDUNITS2_LIBRARY} Threads::Threads)

@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// A validating view of a YAML case: typed, unit-aware getters that name file:line and key in
+/// every error, record each resolved value (in SI, defaults included) for summary.json, and
+/// reject keys that nothing read.
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "flapsim/core/units.hpp"
+
+namespace flapsim::config {
+
+/// Where a case came from: the file name and the `--set` overrides applied to it.
+struct Source {
+  std::string file;
+  std::map<std::string, std::string> overrides;  ///< dotted key -> value as given on the CLI
+};
+
+/// What a case resolved to: every value read (SI, defaults included) and the SI unit of each
+/// quantity key, both by dotted path.
+struct Resolved {
+  nlohmann::json values = nlohmann::json::object();
+  std::map<std::string, std::string> units;
+};
+
+/// Admissible range of a numeric value.
+struct Bounds {
+  std::optional<double> min;
+  std::optional<double> max;
+  bool min_exclusive = false;
+  static Bounds positive() { return {0.0, std::nullopt, true}; }
+  static Bounds non_negative() { return {0.0, std::nullopt, false}; }
+  static Bounds any() { return {}; }
+  static Bounds closed(double lo, double hi) { return {lo, hi, false}; }
+};
+
+/// One mapping node of a case file. Getters are keyed by the child name; the node remembers which
+/// children were read so that finish() can reject the rest as unknown.
+class Node {
+ public:
+  Node(YAML::Node yaml, std::shared_ptr<const Source> source, std::string path,
+       Resolved* resolved);
+
+  /// Dotted path of this node, e.g. "hinge.limit" ("" for the root).
+  const std::string& path() const { return path_; }
+  /// "file:line: key" for a message about child `key` (or this node if empty).
+  std::string where(const std::string& key = {}) const;
+  /// Throws ConfigError "file:line: key: reason".
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+  bool has(const std::string& key) const;
+  Node child(const std::string& key) const;
+  std::optional<Node> optional_child(const std::string& key) const;
+
+  double quantity(const std::string& key, const units::Dimension& dim, Bounds bounds) const;
+  double quantity_or(const std::string& key, const units::Dimension& dim, double fallback,
+                     Bounds bounds) const;
+  std::vector<double> quantity_list(const std::string& key, const units::Dimension& dim) const;
+  int integer_or(const std::string& key, int fallback, int min, int max) const;
+  bool boolean_or(const std::string& key, bool fallback) const;
+  std::string string(const std::string& key) const;
+  std::string string_or(const std::string& key, const std::string& fallback) const;
+  /// A string that must be one of `allowed`.
+  std::string choice_or(const std::string& key, const std::vector<std::string>& allowed,
+                        const std::string& fallback) const;
+
+  /// Throws if a child key was never read (unknown key), naming it and the keys that are known.
+  void finish() const;
+
+ private:
+  YAML::Node get(const std::string& key) const;
+  std::string child_path(const std::string& key) const;
+  void record(const std::string& key, nlohmann::json value, const std::string& unit = {}) const;
+
+  YAML::Node yaml_;
+  std::shared_ptr<const Source> source_;
+  std::string path_;
+  Resolved* resolved_;
+  mutable std::set<std::string> used_;
+};
+
+/// Loads a YAML case file and applies `--set key=value` overrides (dotted keys).
+/// Throws ConfigError naming the file and line for malformed YAML or a bad override.
+YAML::Node load_yaml(const std::string& file, const std::map<std::string, std::string>& overrides);
+
+/// Splits "a.b=value" into key and value; throws ConfigError if there is no '='.
+std::pair<std::string, std::string> split_override(const std::string& text);
+
+}  // namespace flapsim::config

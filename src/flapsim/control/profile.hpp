@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// Prescribed angle histories (flapping, and pitching in active mode): sinusoid with bias,
+/// Fourier series, and tabulated samples with smooth (cubic-spline) derivatives.
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace flapsim::control {
+
+/// An angle and its first two time derivatives at one instant [rad, rad/s, rad/s^2].
+struct AngleSample {
+  double value = 0;
+  double rate = 0;
+  double accel = 0;
+};
+
+/// angle(t) = bias + amplitude * sin(2 pi f t + phase).
+struct Sinusoid {
+  double amplitude = 0;
+  double frequency = 0;
+  double phase = 0;
+  double bias = 0;
+};
+
+/// angle(t) = a0 + sum_k [a_k cos(2 pi k f t) + b_k sin(2 pi k f t)], k = 1..n.
+struct FourierSeries {
+  double frequency = 0;
+  double a0 = 0;
+  std::vector<double> cos_coeffs;  ///< a_1..a_n
+  std::vector<double> sin_coeffs;  ///< b_1..b_n
+};
+
+/// Samples (t_i, angle_i) interpolated by a cubic spline (GSL): periodic when the table is one
+/// period (first and last angle equal, repeated with that period), natural otherwise.
+class TabulatedProfile {
+ public:
+  TabulatedProfile(std::vector<double> t, std::vector<double> angle, bool periodic);
+  AngleSample evaluate(double t) const;
+  bool periodic() const { return periodic_; }
+  double period() const { return t_.back() - t_.front(); }
+  const std::vector<double>& times() const { return t_; }
+
+ private:
+  struct Spline;
+  std::vector<double> t_, angle_;
+  bool periodic_;
+  std::shared_ptr<const Spline> spline_;
+};
+
+/// Any prescribed angle history.
+class Profile {
+ public:
+  using Kind = std::variant<Sinusoid, FourierSeries, TabulatedProfile>;
+  explicit Profile(Kind kind) : kind_(std::move(kind)) {}
+  AngleSample evaluate(double t) const;
+  /// Fundamental frequency [Hz]: given for sinusoid/Fourier, 1/period for a periodic table,
+  /// 0 for a non-periodic table (no cycles).
+  double frequency() const;
+  const Kind& kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+/// Reads a two-column CSV ("t[unit],angle[unit]" header, units converted to SI) for a table.
+TabulatedProfile read_profile_csv(const std::string& file);
+
+}  // namespace flapsim::control

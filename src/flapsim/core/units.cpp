@@ -1,0 +1,85 @@
+#include "flapsim/core/units.hpp"
+
+#include <udunits2.h>
+
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace flapsim::units {
+namespace {
+
+struct UnitFree {
+  void operator()(ut_unit* u) const { ut_free(u); }
+};
+using UnitPtr = std::unique_ptr<ut_unit, UnitFree>;
+
+// One unit system for the process; UDUNITS-2 reading is not thread-safe, so parse under a lock.
+class UnitSystem {
+ public:
+  static UnitSystem& instance() {
+    static UnitSystem s;
+    return s;
+  }
+  std::mutex mutex;
+  ut_system* system = nullptr;
+
+ private:
+  UnitSystem() {
+    ut_set_error_message_handler(ut_ignore);
+    system = ut_read_xml(nullptr);
+    if (system == nullptr) throw std::runtime_error("cannot read the UDUNITS-2 unit database");
+    // UDUNITS-2 knows "degree" and "°" but not the common ASCII symbol "deg".
+    UnitPtr degree(ut_get_unit_by_name(system, "arc_degree"));
+    if (degree) ut_map_symbol_to_unit("deg", UT_ASCII, degree.get());
+  }
+};
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+bool parse_plain(std::string_view s, double& value) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(s.data(), end, value);
+  return ec == std::errc() && ptr == end;
+}
+
+}  // namespace
+
+bool has_unit(std::string_view text) {
+  double v = 0;
+  return !parse_plain(text, v);
+}
+
+double to_si(std::string_view text, const Dimension& dim) {
+  double plain = 0;
+  if (parse_plain(text, plain)) {
+    if (!std::isfinite(plain)) throw std::invalid_argument("value is not finite");
+    return plain;
+  }
+  const std::string t(trim(text));
+  if (t.empty()) throw std::invalid_argument("empty value");
+  UnitSystem& us = UnitSystem::instance();
+  std::lock_guard lock(us.mutex);
+  UnitPtr given(ut_parse(us.system, t.c_str(), UT_UTF8));
+  if (!given) throw std::invalid_argument("'" + t + "' is not a number with a known unit");
+  UnitPtr target(ut_parse(us.system, dim.si.c_str(), UT_ASCII));
+  if (!target) throw std::logic_error("bad SI unit string in flapsim: " + dim.si);
+  if (ut_are_convertible(given.get(), target.get()) == 0)
+    throw std::invalid_argument("'" + t + "' cannot be converted to " + dim.si +
+                                " (wrong dimension)");
+  cv_converter* conv = ut_get_converter(given.get(), target.get());
+  const double v = cv_convert_double(conv, 1.0);
+  cv_free(conv);
+  if (!std::isfinite(v)) throw std::invalid_argument("value is not finite");
+  return v;
+}
+
+}  // namespace flapsim::units

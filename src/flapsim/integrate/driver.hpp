@@ -1,0 +1,95 @@
+#pragma once
+/// @file
+/// Runs a split system (see schemes.hpp) from t0 to t_end and hands the state to an observer at
+/// evenly spaced output times. Fixed-step schemes output every k-th step; the adaptive scheme
+/// interpolates its dense output at the output times.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/integrate/schemes.hpp"
+
+namespace flapsim::integrate {
+
+/// Step control.
+struct StepSettings {
+  Scheme scheme = Scheme::kRk4;
+  double dt = 1e-5;        ///< fixed step, or the initial step of the adaptive scheme [s]
+  double rtol = 1e-8;      ///< adaptive only
+  double atol = 1e-10;     ///< adaptive only
+  double output_dt = 0;    ///< spacing of output samples [s]; 0 means every step
+};
+
+/// Called every 1024 steps with the current time, e.g. to report progress.
+using ProgressFn = std::function<void(double t)>;
+
+namespace detail {
+
+template <class State>
+void check_finite(const State& y, double t) {
+  for (double v : y)
+    if (!std::isfinite(v))
+      throw SimulationError(fmt::format("the solution became non-finite at t = {:.6g} s", t));
+}
+
+template <class System>
+constexpr bool has_after_step = requires(System& s, double t, typename System::State& y) {
+  s.after_step(t, y);
+};
+
+}  // namespace detail
+
+/// Integrates `sys` from (t0, y0) to t_end. `observe(t, y)` gets t0 and every output time.
+/// Throws SimulationError on a non-finite state or a collapsing adaptive step; the observer has
+/// then already seen every output time before the failure.
+template <class System, class Observer>
+typename System::State run(System& sys, typename System::State y, double t0, double t_end,
+                           const StepSettings& s, Observer&& observe, const ProgressFn& progress = {}) {
+  using State = typename System::State;
+  const double out_dt = s.output_dt > 0 ? s.output_dt : s.dt;
+  const long n_out = std::lround((t_end - t0) / out_dt);
+  observe(t0, y);
+  if (s.scheme != Scheme::kDormandPrince) {
+    const long per_out = std::max(1L, std::lround(out_dt / s.dt));
+    const double h = out_dt / static_cast<double>(per_out);
+    long step = 0;
+    for (long k = 1; k <= n_out; ++k) {
+      for (long j = 0; j < per_out; ++j, ++step) {
+        const double t = t0 + static_cast<double>(step) * h;
+        if (s.scheme == Scheme::kModifiedEuler) modified_euler_step(sys, t, y, h);
+        else rk4_step(sys, t, y, h);
+        if constexpr (detail::has_after_step<System>) sys.after_step(t + h, y);
+        detail::check_finite(y, t + h);
+        if (progress && (step & 1023) == 1023) progress(t + h);
+      }
+      observe(t0 + static_cast<double>(k) * out_dt, y);
+    }
+    return y;
+  }
+  namespace odeint = boost::numeric::odeint;
+  auto stepper = odeint::make_dense_output(s.atol, s.rtol, odeint::runge_kutta_dopri5<State>());
+  FullRhs<System> rhs{&sys};
+  stepper.initialize(y, t0, s.dt);
+  const auto t_at = [&](long i) { return t0 + static_cast<double>(i) * out_dt; };
+  long k = 1, steps = 0;
+  State yo = y;
+  while (k <= n_out) {
+    while (k <= n_out && t_at(k) <= stepper.current_time()) {
+      stepper.calc_state(t_at(k), yo);
+      observe(t_at(k), yo);
+      ++k;
+    }
+    if (k > n_out) break;
+    const auto [ta, tb] = stepper.do_step(rhs);
+    detail::check_finite(stepper.current_state(), tb);
+    if (!(tb - ta > 1e-14 * std::max(1.0, std::abs(tb))))
+      throw SimulationError(fmt::format("adaptive step size collapsed at t = {:.6g} s", tb));
+    if (progress && (++steps & 1023) == 0) progress(tb);
+  }
+  return yo;
+}
+
+}  // namespace flapsim::integrate

@@ -1,0 +1,56 @@
+#include "flapsim/io/csv_recorder.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::io {
+
+CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>& columns)
+    : path_(path), columns_(columns), last_flush_(std::chrono::steady_clock::now()) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (file_ == nullptr)
+    throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  buffer_ = fmt::format("{}\n", fmt::join(columns, ","));
+  flush();
+}
+
+CsvRecorder::~CsvRecorder() {
+  if (file_ != nullptr) {
+    std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
+    std::fclose(file_);
+  }
+}
+
+void CsvRecorder::write(const std::vector<double>& row) {
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (!std::isfinite(row[i])) {
+      flush();
+      throw SimulationError(fmt::format("{}: non-finite value in column {} at row {}", path_,
+                                        i < columns_.size() ? columns_[i] : "?", rows_ + 1));
+    }
+    fmt::format_to(std::back_inserter(buffer_), "{}{:.17g}", i == 0 ? "" : ",", row[i]);
+  }
+  buffer_.push_back('\n');
+  ++rows_;
+  if ((rows_ & 255) == 0 || buffer_.size() > (1u << 20)) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_flush_ >= std::chrono::milliseconds(500) || buffer_.size() > (1u << 20)) flush();
+  }
+}
+
+void CsvRecorder::flush() {
+  if (file_ == nullptr) return;
+  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
+    throw IoError(fmt::format("{}: write failed: {}", path_, std::strerror(errno)));
+  buffer_.clear();
+  std::fflush(file_);
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace flapsim::io

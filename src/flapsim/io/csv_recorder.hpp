@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Streams rows of numbers to a CSV file with a `name[unit]` header, flushing at least once a
+/// second so that a run that fails or is killed leaves what it computed on disk.
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace flapsim::io {
+
+class CsvRecorder {
+ public:
+  /// Opens (truncates) `path` and writes the header. Throws IoError if it cannot.
+  CsvRecorder(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvRecorder();
+  CsvRecorder(const CsvRecorder&) = delete;
+  CsvRecorder& operator=(const CsvRecorder&) = delete;
+
+  /// Appends one row (17 significant digits, round-trip exact). Refuses non-finite values so
+  /// that no NaN is written silently: throws SimulationError naming the column.
+  void write(const std::vector<double>& row);
+  void flush();
+  long rows() const { return rows_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::vector<std::string> columns_;
+  std::string buffer_;
+  long rows_ = 0;
+  std::chrono::steady_clock::time_point last_flush_;
+};
+
+}  // namespace flapsim::io
