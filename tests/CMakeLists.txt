@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
 
+# One executable per module; tests/validation/ checks physics against published data.
+function(flapsim_test_module name)
+  add_executable(flapsim_${name}_tests ${ARGN})
+  target_link_libraries(flapsim_${name}_tests PRIVATE flapsim flapsim_warnings GTest::gtest_main)
+  target_compile_definitions(flapsim_${name}_tests PRIVATE
+    FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(flapsim_${name}_tests TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${name})
+endfunction()
+
+flapsim_test_module(core core/test_units.cpp)
+flapsim_test_module(config config/test_wing_case.cpp)
+flapsim_test_module(control control/test_profile.cpp)
+flapsim_test_module(aero aero/test_planform.cpp aero/test_qs_wing.cpp)
+flapsim_test_module(integrate integrate/test_convergence.cpp)
+flapsim_test_module(wing wing/test_pitch_dynamics.cpp wing/test_sweep.cpp)
+flapsim_test_module(io io/test_recorder.cpp)
+flapsim_test_module(validation validation/test_wing_validation.cpp)
+
+add_subdirectory(cli)

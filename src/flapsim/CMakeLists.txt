@@ -1,4 +1,5 @@
 add_library(flapsim
+  aero/analytic.cpp
   aero/blade_elements.cpp
   aero/planform.cpp
   aero/qs_coefficients.cpp
@@ -11,6 +12,7 @@ add_library(flapsim
   io/csv_recorder.cpp
   io/run_directory.cpp
   io/wing_run.cpp
+  wing/analytic.cpp
   wing/pitch_dynamics.cpp
   wing/simulate.cpp
   wing/sweep.cpp

@@ -143,10 +143,8 @@ std::string Planform::shape_name() const {
 
 namespace {
 
-// Composite Gauss–Legendre (4 points on each of n panels) of f(r) over [a, b]; panels resolve
-// the end singularities of sqrt-type chord laws and the kinks of tabulated planforms well enough.
 template <class F>
-double integrate_span(F&& f, double a, double b, int panels = 400) {
+double gauss_legendre(F&& f, double a, double b, int panels) {
   static constexpr double xg[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
                                    0.8611363115940526};
   static constexpr double wg[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
@@ -158,6 +156,19 @@ double integrate_span(F&& f, double a, double b, int panels = 400) {
     for (int k = 0; k < 4; ++k) sum += wg[k] * f(m + 0.5 * h * xg[k]);
   }
   return 0.5 * h * sum;
+}
+
+
+// Composite Gauss–Legendre (4 points on each of n panels) of f(r) over [a, b] after the change of
+// variable r = a + (b - a)(1 - cos πu)/2, which clusters points at both ends and makes the
+// square-root end behaviour of elliptic chord laws smooth in u.
+template <class F>
+double integrate_span(F&& f, double a, double b, int panels = 400) {
+  const auto g = [&](double u) {
+    return f(a + (b - a) * 0.5 * (1 - std::cos(constants::pi * u))) * (b - a) * 0.5 *
+           constants::pi * std::sin(constants::pi * u);
+  };
+  return gauss_legendre(g, 0.0, 1.0, panels);
 }
 
 }  // namespace

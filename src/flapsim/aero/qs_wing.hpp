@@ -32,7 +32,8 @@ inline constexpr std::array<const char*, kComponents> kComponentNames = {"trans"
 /// QS loads, per component and summed.
 struct QsLoads {
   std::array<double, kComponents> force{};     ///< signed normal force along e_z [N]
-  std::array<Vec3, kComponents> moment_w{};    ///< moment about the root point, F_w [N m]
+  /// Moment about the root point, F_w [N m]. (Eigen vectors are not zeroed by {}, hence the list.)
+  std::array<Vec3, kComponents> moment_w{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   double alpha = 0;  ///< angle of attack at the strip nearest r2 (uniform in hover) [rad]
 
   double force_total() const { return force[0] + force[1] + force[2] + force[3]; }

@@ -1,0 +1,36 @@
+# Pitch-angle limit by the geometric limiter of Sec. 2.3.5 (Eq. 2.22; spec/cases.md R5):
+# theta_limit = pi/6, band 0.01 rad. Reported: the pitch is limited, with angular-acceleration
+# spikes at each collision (plots 0-0.4 s, theta within ±1 rad).
+# The dissertation does not restate the wing and flapping of this study; its time axis matches the
+# underwater study (Sec. 2.3.6), so this case uses that wing and profile (see underwater_13hz.yaml).
+name: hinge-limit-geometric
+fluid:
+  medium: water
+wing:
+  planform:
+    shape: bio
+    span: 15.4 mm
+    max_chord: 5.7 mm
+    exponent: 1.23
+    le_offset: 0.64 mm
+  inertia:
+    Jx: 56.80 mg*mm^2
+    Jy: 2.882 mg*mm^2
+    Jz: 59.68 mg*mm^2
+    Jxy: 5.84 mg*mm^2
+hinge:
+  stiffness: 2.44 uN*m/rad
+  limit:
+    model: geometric
+    theta_limit: 30 deg
+    band: 0.01 rad
+aero:
+  preset: P11
+kinematics:
+  flap:
+    type: sinusoid
+    amplitude: 0.4436 rad
+    frequency: 13 Hz
+time:
+  end: 0.4 s
+  integrator: rk4             # the limiter acts after each fixed step
