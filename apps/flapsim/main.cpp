@@ -25,6 +25,17 @@ int main(int argc, char** argv) {
     for (auto* sub : app.get_subcommands())
       if (sub->get_option("--quiet")->as<bool>()) spdlog::set_level(spdlog::level::warn);
   });
+  // CLI11 reports a misspelt subcommand only as "A subcommand is required": name it.
+  const auto known = [&app](const char* name) {
+    for (const auto* sub : app.get_subcommands({}))
+      if (sub->get_name() == name) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, sweep, plot)\n",
+                 argv[1]);
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,3 +2,117 @@
 set(CLI_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh)
 set(CASES ${PROJECT_SOURCE_DIR}/cases/wing)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+
+# flapsim_cli_test(NAME STATUS STDERR_REGEX [--stdout RE] [--pre SH] [--check SH] -- CMD...):
+# test cli.NAME, run in a fresh temporary directory (@TMP@ in arguments and shell code).
+# The arguments are a CMake list: shell code must not contain ';' (use && instead).
+set(FLAPSIM $<TARGET_FILE:flapsim_cli>)
+set(SHIPPED ${CASES}/mav1_passive_p4.yaml)
+function(flapsim_cli_test name status regex)
+  add_test(NAME cli.${name} COMMAND bash ${CLI_SCRIPT} ${status} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
+# --- usage ------------------------------------------------------------------------------------
+flapsim_cli_test(help_lists_wing_sweep_and_plot 0 [[^$]]
+  --stdout [[^ +wing +]] --stdout [[^ +sweep +]] --stdout [[^ +plot +]]
+  -- ${FLAPSIM} --help)
+flapsim_cli_test(version_prints_a_version 0 [[^$]] --stdout [[^[0-9]+\.[0-9]+\.[0-9]+]]
+  -- ${FLAPSIM} --version)
+flapsim_cli_test(no_subcommand_fails nonzero [[subcommand]] -- ${FLAPSIM})
+flapsim_cli_test(unknown_subcommand_fails nonzero [[subcommand|frob]] -- ${FLAPSIM} frob)
+flapsim_cli_test(unknown_subcommand_is_named nonzero [[frob]] -- ${FLAPSIM} frob)
+flapsim_cli_test(wing_without_case_fails nonzero [[CASE is required]] -- ${FLAPSIM} wing)
+flapsim_cli_test(wing_missing_case_file 1
+  [[^flapsim: error: .*/does_not_exist\.yaml: cannot open case file]]
+  --check [[test ! -e @TMP@/out]]
+  -- ${FLAPSIM} wing ${BAD}/does_not_exist.yaml --out @TMP@/out)
+flapsim_cli_test(wing_set_without_equals 1 [[^flapsim: error: --set hinge\.stiffness: expected key=value]]
+  -- ${FLAPSIM} wing ${SHIPPED} --set hinge.stiffness --out @TMP@/out)
+flapsim_cli_test(wing_set_bad_value_names_the_set 1
+  [[^flapsim: error: --set wing\.planform\.span=-1mm: wing\.planform\.span: non-physical]]
+  --check [[test ! -e @TMP@/out]]
+  -- ${FLAPSIM} wing ${SHIPPED} --set wing.planform.span=-1mm --out @TMP@/out)
+flapsim_cli_test(sweep_vary_without_equals 1 [[^flapsim: error: --vary hinge\.stiffness: expected key=v1,v2]]
+  -- ${FLAPSIM} sweep ${SHIPPED} --vary hinge.stiffness --out @TMP@/out)
+flapsim_cli_test(plot_takes_no_set 1 [[flapsim plot takes no --set]]
+  -- ${FLAPSIM} plot @TMP@ --set a=b)
+
+# --- bad case files: exit 1, "error: FILE:LINE: KEY: reason", nothing written --------------
+function(flapsim_bad_case name regex)
+  flapsim_cli_test(bad_${name} 1 "^flapsim: error: .*/${name}\\.yaml:${regex}"
+    --check [[test ! -e @TMP@/out]]
+    -- ${FLAPSIM} wing ${BAD}/${name}.yaml --out @TMP@/out)
+endfunction()
+flapsim_bad_case(malformed_yaml [[8:18: malformed YAML]])
+flapsim_bad_case(unknown_top_key [[3: unknown key 'colour']])
+flapsim_bad_case(unknown_nested_key [[10: unknown key 'wing\.planform\.spam' in section wing\.planform]])
+flapsim_bad_case(missing_stiffness [[18: hinge\.stiffness: required value]])
+flapsim_bad_case(missing_span [[7: wing\.planform\.span: required value]])
+flapsim_bad_case(negative_span [[8: wing\.planform\.span: non-physical value]])
+flapsim_bad_case(zero_jy [[14: wing\.inertia\.Jy: ]])
+flapsim_bad_case(negative_stiffness [[18: hinge\.stiffness: non-physical value]])
+flapsim_bad_case(negative_density [[5: fluid\.density: non-physical value]])
+flapsim_bad_case(zero_frequency [[26: kinematics\.flap\.frequency: ]])
+flapsim_bad_case(dt_longer_than_run [[29: time\.dt: time step is longer than the run]])
+flapsim_bad_case(wrong_dimension [[8: wing\.planform\.span: '15 mg' cannot be converted to m \(wrong dimension\)]])
+flapsim_bad_case(unknown_preset [[21: aero\.preset: unknown QS preset 'P9' \(known: P1, ]])
+flapsim_bad_case(unknown_integrator [[30: time\.integrator: 'euler' is not one of: rk4, modified-euler, dopri5]])
+flapsim_bad_case(output_dt_not_multiple [[31: time\.output_dt: must be a whole multiple of dt]])
+flapsim_bad_case(geometric_dopri5 [[33: time\.integrator: the geometric limiter]])
+flapsim_bad_case(inertia_triangle [[15: wing\.inertia\.Jz: non-physical inertia]])
+flapsim_bad_case(missing_table [[8: wing\.planform\.file: .*no_such_planform\.csv: cannot open]])
+flapsim_bad_case(bad_table_row [[8: wing\.planform\.file: .*bad_planform\.csv:4: expected three numbers, got '10,abc,1\.0']])
+
+# --- runs -------------------------------------------------------------------------------------
+# 3 cycles at 100 Hz, dt = 0.01 ms: 3000 steps + the initial state + the header = 3002 lines.
+flapsim_cli_test(wing_quiet_run_writes_run_directory_and_nothing_on_stderr 0 [[^$]]
+  --check [[test -s @TMP@/out/timeseries.csv && test -s @TMP@/out/summary.json && test -s @TMP@/out/case.yaml]]
+  --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]
+  --check [[grep -q '"mean_lift\[N\]"' @TMP@/out/summary.json]]
+  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -eq 3002]]
+  --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q '^t\[s\],phi\[rad\],theta\[rad\],']]
+  --check "cmp ${SHIPPED} @TMP@/out/case.yaml"
+  -- ${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --quiet --out @TMP@/out)
+flapsim_cli_test(wing_run_reports_mean_lift_and_run_directory 0
+  [[^flapsim: info: mav1-passive-p4: mean lift [0-9.]+ mN]]
+  --check [[test -s @TMP@/out/summary.json]]
+  -- ${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --out @TMP@/out)
+flapsim_cli_test(wing_default_run_directory_is_runs_slash_name 0 [[^$]]
+  --check [[grep -q '"status": "ok"' @TMP@/runs/mav1-passive-p4/summary.json]]
+  -- ${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --quiet)
+# The lagged added-mass form diverges in water (dissertation Sec. 2.3.6).
+flapsim_cli_test(wing_diverging_run_exits_1_and_keeps_what_it_computed 1
+  [[^flapsim: error: .*non-finite]]
+  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]
+  --check [[grep -q '"status": "failed"' @TMP@/out/summary.json]]
+  --check [[grep -q '"message": ".*non-finite' @TMP@/out/summary.json]]
+  --check [[! grep -Eiq '(^|,)[-+]?(nan|inf)' @TMP@/out/timeseries.csv]]
+  -- ${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --set aero.added_inertia=lagged
+     --set fluid.medium=water --quiet --out @TMP@/out)
+flapsim_cli_test(sweep_writes_csv_with_two_rows_and_markdown 0 [[^$]]
+  --check [[test "$(wc -l < @TMP@/out/sweep.csv)" -eq 3]]
+  --check [[head -n 1 @TMP@/out/sweep.csv | grep -q '^hinge\.stiffness\[N\*m/rad\],mean_lift\[N\]']]
+  --check [[test "$(grep -c ',ok$' @TMP@/out/sweep.csv)" -eq 2]]
+  --check [[awk -F, 'NR>1 { k[NR] = $1 } END { exit !(k[2] > 0.999e-6 && k[2] < 1.001e-6 && k[3] > 1.999e-6 && k[3] < 2.001e-6) }' @TMP@/out/sweep.csv]]
+  --check [[test -s @TMP@/out/sweep.md && test "$(grep -c '^| [12]uN\*m/rad |' @TMP@/out/sweep.md)" -eq 2]]
+  -- ${FLAPSIM} sweep ${SHIPPED} --vary hinge.stiffness=1uN*m/rad,2uN*m/rad
+     --set time.cycles=3 --jobs 1 --quiet --out @TMP@/out)
+
+# --- plot (python/flapsim_plot.py with /usr/bin/python3 and matplotlib) -----------------------
+flapsim_cli_test(plot_run_directory_writes_pngs 0 [[^$]]
+  --pre "${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --quiet --out @TMP@/run"
+  --check [[test -s @TMP@/run/plots/angles.png && test -s @TMP@/run/plots/forces.png]]
+  --check [[test -s @TMP@/run/plots/lift_components.png && test -s @TMP@/run/plots/moments.png]]
+  --check [[test -s @TMP@/run/plots/power.png]]
+  --check [[test "$(head -c 4 @TMP@/run/plots/angles.png | tail -c 3)" = PNG]]
+  -- ${FLAPSIM} plot @TMP@/run --quiet)
+flapsim_cli_test(plot_sweep_directory_writes_sweep_png 0 [[^$]]
+  --pre "${FLAPSIM} sweep ${SHIPPED} --vary hinge.stiffness=1uN*m/rad,2uN*m/rad --set time.cycles=3 --jobs 1 --quiet --out @TMP@/sweep"
+  --check [[test "$(head -c 4 @TMP@/pngs/sweep.png | tail -c 3)" = PNG]]
+  -- ${FLAPSIM} plot @TMP@/sweep --out @TMP@/pngs --quiet)
+flapsim_cli_test(plot_empty_directory_fails 1
+  [[^flapsim plot: .*empty: neither timeseries\.csv nor sweep\.csv found]]
+  --pre [[mkdir @TMP@/empty]]
+  --check [[test ! -e @TMP@/empty/plots]]
+  -- ${FLAPSIM} plot @TMP@/empty)

@@ -83,9 +83,9 @@ Planform Planform::read_csv(const std::string& file) {
     try {
       while (std::getline(ls, cell, ',')) {
         if (k >= 3) throw std::invalid_argument("too many columns");
-        const double v = std::stod(cell);
-        if (!std::isfinite(v)) throw std::invalid_argument("not finite");
-        cols[k].push_back(v * scale[k]);
+        const auto v = units::parse_number(cell);
+        if (!v || !std::isfinite(*v)) throw std::invalid_argument("not a number");
+        cols[k].push_back(*v * scale[k]);
         ++k;
       }
       if (k != 3) throw std::invalid_argument("too few columns");

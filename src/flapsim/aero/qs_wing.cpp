@@ -78,7 +78,7 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
     // Eq. (2.14): velocity of the pitch-axis point ω×[0,r,0] + v_root, spanwise part dropped.
     const double vx = w.v_root_w.x() - r * om.z();
     const double vz = w.v_root_w.z() + r * om.x();
-    const double speed = std::hypot(vx, vz);
+    const double speed = std::sqrt(vx * vx + vz * vz);  // no overflow risk: |v| << 1e150
     const Incidence in = incidence(c, vx, vz, speed);
     if (i == ref) L.alpha = in.alpha;
     const double f_tr = -sgn(vz) * in.CN * 0.5 * rho * speed * speed * ch * dr;     // (2.13a)
@@ -108,7 +108,7 @@ QsLoads qs_loads_uniform(const BladeElements& e, const QsModel& m, const WingMot
   const double wy = om.y();
   // v_n(r) = r [-ωz, ωx]: one direction for all strips, magnitude r Ω.
   const double ux = -om.z(), uz = om.x();
-  const double Omega = std::hypot(ux, uz);
+  const double Omega = std::sqrt(ux * ux + uz * uz);
   const Incidence in = incidence(c, ux, uz, Omega);
   QsLoads L;
   L.alpha = in.alpha;

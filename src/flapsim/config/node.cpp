@@ -83,13 +83,25 @@ std::string Node::child_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
+namespace {
+
+// The --set that created or replaced `full` (equal, above it or below it), if any.
+const std::pair<const std::string, std::string>* override_of(const Source& src,
+                                                             const std::string& full) {
+  for (const auto& kv : src.overrides) {
+    const std::string& k = kv.first;
+    if (full == k || full.rfind(k + ".", 0) == 0 || k.rfind(full + ".", 0) == 0) return &kv;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::string Node::where(const std::string& key) const {
   const std::string full = key.empty() ? path_ : child_path(key);
   // A value that came from --set (or lies under one) has no line in the file.
-  for (const auto& [okey, ovalue] : source_->overrides) {
-    if (full == okey || full.rfind(okey + ".", 0) == 0)
-      return fmt::format("--set {}={}: {}", okey, ovalue, full);
-  }
+  if (const auto* o = override_of(*source_, full))
+    return fmt::format("--set {}={}: {}", o->first, o->second, full);
   YAML::Node n = key.empty() ? yaml_ : (yaml_.IsMap() ? yaml_[key] : YAML::Node());
   const YAML::Mark m = (n.IsDefined() && !n.Mark().is_null()) ? n.Mark() : yaml_.Mark();
   if (m.is_null()) return fmt::format("{}: {}", source_->file, full);
@@ -141,7 +153,9 @@ double Node::quantity(const std::string& key, const units::Dimension& dim, Bound
   } catch (const std::invalid_argument& e) {
     fail(key, e.what());
   }
-  const auto show = [&](double x) { return fmt::format("{:g} {}", x, dim.si); };
+  const auto show = [&](double x) {
+    return dim.si == "1" ? fmt::format("{:g}", x) : fmt::format("{:g} {}", x, dim.si);
+  };
   if (b.min && (v < *b.min || (b.min_exclusive && v == *b.min)))
     fail(key, fmt::format("non-physical value {}: must be {} {}", show(v),
                           b.min_exclusive ? ">" : ">=", show(*b.min)));
@@ -242,10 +256,9 @@ void Node::finish() const {
     if (used_.count(key) == 0) {
       std::vector<std::string> known(used_.begin(), used_.end());
       const YAML::Mark m = kv.first.Mark();
-      const std::string loc =
-          source_->overrides.count(child_path(key)) != 0
-              ? fmt::format("--set {}", child_path(key))
-              : fmt::format("{}:{}", source_->file, m.line + 1);
+      const auto* o = override_of(*source_, child_path(key));
+      const std::string loc = o != nullptr ? fmt::format("--set {}={}", o->first, o->second)
+                                           : fmt::format("{}:{}", source_->file, m.line + 1);
       throw ConfigError(fmt::format("{}: unknown key '{}'{} (known here: {})", loc,
                                     child_path(key), path_.empty() ? "" : " in section " + path_,
                                     fmt::join(known, ", ")));

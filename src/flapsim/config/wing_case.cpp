@@ -97,12 +97,13 @@ wing::WingInertia parse_inertia(const Node& n, const aero::Planform& planform,
   return J;
 }
 
-wing::Hinge parse_hinge(const std::optional<Node>& n, std::optional<double> preset_k,
-                        bool active) {
+wing::Hinge parse_hinge(const Node& root, std::optional<double> preset_k, bool active) {
   wing::Hinge h;
+  const auto n = root.optional_child("hinge");
   if (!n) {
     if (!preset_k && !active)
-      throw ConfigError("case: section 'hinge' (with stiffness) is required for a passive wing");
+      root.fail("hinge", "section 'hinge' (with stiffness) is required for a passive wing "
+                         "without a QS preset that gives one");
     h.stiffness = preset_k.value_or(0.0);
     return h;
   }
@@ -247,8 +248,7 @@ WingCase load_wing_case(const std::string& file,
   if (kin.has("pitch")) m.pitch = parse_profile(kin.child("pitch"), base_dir);
   kin.finish();
   const bool active = m.pitch.has_value();
-  m.hinge = parse_hinge(root.optional_child("hinge"), preset ? preset->hinge_stiffness : std::nullopt,
-                        active);
+  m.hinge = parse_hinge(root, preset ? preset->hinge_stiffness : std::nullopt, active);
 
   wing::RunSettings& run = wc.run;
   if (auto init = root.optional_child("initial")) {

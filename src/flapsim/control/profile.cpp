@@ -144,15 +144,12 @@ TabulatedProfile read_profile_csv(const std::string& file) {
     std::string c1, c2;
     std::getline(ls, c1, ',');
     std::getline(ls, c2, ',');
-    try {
-      std::size_t p1 = 0, p2 = 0;
-      const double v1 = std::stod(c1, &p1), v2 = std::stod(c2, &p2);
-      if (!std::isfinite(v1) || !std::isfinite(v2)) throw std::invalid_argument("not finite");
-      t.push_back(v1 * t_scale);
-      a.push_back(v2 * a_scale);
-    } catch (const std::exception&) {
+    std::string extra_cell;
+    const auto v1 = units::parse_number(c1), v2 = units::parse_number(c2);
+    if (!v1 || !v2 || !std::isfinite(*v1) || !std::isfinite(*v2) || std::getline(ls, extra_cell, ','))
       throw ConfigError(fmt::format("{}:{}: expected two numbers, got '{}'", file, row, line));
-    }
+    t.push_back(*v1 * t_scale);
+    a.push_back(*v2 * a_scale);
   }
   const bool periodic = t.size() >= 2 && std::abs(a.front() - a.back()) <= 1e-9 * (1 + std::abs(a[0]));
   try {

@@ -53,30 +53,47 @@ bool parse_plain(std::string_view s, double& value) {
 
 }  // namespace
 
-bool has_unit(std::string_view text) {
+std::optional<double> parse_number(std::string_view text) {
   double v = 0;
-  return !parse_plain(text, v);
+  if (!parse_plain(text, v)) return std::nullopt;
+  return v;
 }
 
+bool has_unit(std::string_view text) { return !parse_number(text).has_value(); }
+
 double to_si(std::string_view text, const Dimension& dim) {
-  double plain = 0;
-  if (parse_plain(text, plain)) {
-    if (!std::isfinite(plain)) throw std::invalid_argument("value is not finite");
-    return plain;
-  }
-  const std::string t(trim(text));
+  const std::string_view t = trim(text);
   if (t.empty()) throw std::invalid_argument("empty value");
+  if (const auto plain = parse_number(t)) {
+    if (!std::isfinite(*plain)) throw std::invalid_argument("value is not finite");
+    return *plain;
+  }
+  // Split "number unit": UDUNITS-2 parses the unit alone (it cannot scale a unit by 0, so
+  // "0 deg" must not reach it as one expression).
+  std::string_view num = t, unit;
+  double value = 0;
+  {
+    const char* begin = t.data();
+    const char* p = begin + ((t.front() == '+') ? 1 : 0);
+    auto [ptr, ec] = std::from_chars(p, t.data() + t.size(), value);
+    if (ptr == p) throw std::invalid_argument("'" + std::string(t) + "' does not start with a number");
+    if (ec == std::errc::result_out_of_range || !std::isfinite(value))
+      throw std::invalid_argument("'" + std::string(t) + "': number out of range");
+    num = std::string_view(begin, static_cast<std::size_t>(ptr - begin));
+    unit = trim(t.substr(num.size()));
+  }
+  const std::string u(unit);
   UnitSystem& us = UnitSystem::instance();
   std::lock_guard lock(us.mutex);
-  UnitPtr given(ut_parse(us.system, t.c_str(), UT_UTF8));
-  if (!given) throw std::invalid_argument("'" + t + "' is not a number with a known unit");
+  UnitPtr given(ut_parse(us.system, u.c_str(), UT_UTF8));
+  if (!given) throw std::invalid_argument("'" + std::string(t) + "': unknown unit '" + u + "'");
   UnitPtr target(ut_parse(us.system, dim.si.c_str(), UT_ASCII));
   if (!target) throw std::logic_error("bad SI unit string in flapsim: " + dim.si);
   if (ut_are_convertible(given.get(), target.get()) == 0)
-    throw std::invalid_argument("'" + t + "' cannot be converted to " + dim.si +
+    throw std::invalid_argument("'" + std::string(t) + "' cannot be converted to " + dim.si +
                                 " (wrong dimension)");
   cv_converter* conv = ut_get_converter(given.get(), target.get());
-  const double v = cv_convert_double(conv, 1.0);
+  const double v = cv_convert_double(conv, value);
   cv_free(conv);
   if (!std::isfinite(v)) throw std::invalid_argument("value is not finite");
   return v;

@@ -14,6 +14,7 @@
 /// scheme (Eq. 2.11) has no library implementation and is written here.
 
 #include <array>
+#include <concepts>
 #include <boost/numeric/odeint.hpp>
 #include <string>
 
@@ -27,12 +28,20 @@ enum class Scheme {
 
 std::string to_string(Scheme s);
 
+/// Systems may fuse load() and derivative() into one `State rhs(t, y)` to share work between
+/// them; it must equal derivative(t, y, load(t, y)).
+template <class System>
+constexpr bool has_fused_rhs = requires(const System& s, double t, const typename System::State& y) {
+  { s.rhs(t, y) } -> std::same_as<typename System::State>;
+};
+
 /// Adapts a split system to odeint's f(y, dydt, t) signature (load evaluated at each stage).
 template <class System>
 struct FullRhs {
   const System* sys;
   void operator()(const typename System::State& y, typename System::State& dydt, double t) const {
-    dydt = sys->derivative(t, y, sys->load(t, y));
+    if constexpr (has_fused_rhs<System>) dydt = sys->rhs(t, y);
+    else dydt = sys->derivative(t, y, sys->load(t, y));
   }
 };
 

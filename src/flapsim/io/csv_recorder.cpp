@@ -28,13 +28,17 @@ CsvRecorder::~CsvRecorder() {
 }
 
 void CsvRecorder::write(const std::vector<double>& row) {
+  // Check the whole row first: a refused row leaves nothing behind, not half a line.
   for (std::size_t i = 0; i < row.size(); ++i) {
     if (!std::isfinite(row[i])) {
       flush();
       throw SimulationError(fmt::format("{}: non-finite value in column {} at row {}", path_,
                                         i < columns_.size() ? columns_[i] : "?", rows_ + 1));
     }
-    fmt::format_to(std::back_inserter(buffer_), "{}{:.17g}", i == 0 ? "" : ",", row[i]);
+  }
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (i > 0) buffer_.push_back(',');
+    fmt::format_to(std::back_inserter(buffer_), "{}", row[i]);  // shortest round-trip form
   }
   buffer_.push_back('\n');
   ++rows_;

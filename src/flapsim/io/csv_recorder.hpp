@@ -18,7 +18,7 @@ class CsvRecorder {
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  /// Appends one row (17 significant digits, round-trip exact). Refuses non-finite values so
+  /// Appends one row (shortest decimal form that reads back to the same double). Refuses non-finite values so
   /// that no NaN is written silently: throws SimulationError naming the column.
   void write(const std::vector<double>& row);
   void flush();

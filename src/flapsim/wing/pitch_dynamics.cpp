@@ -6,7 +6,11 @@ namespace flapsim::wing {
 
 aero::WingMotion wing_motion(const control::AngleSample& phi, double theta, double theta_dot,
                              double theta_ddot) {
-  const double c = std::cos(theta), s = std::sin(theta);
+  return wing_motion(phi, std::cos(theta), std::sin(theta), theta_dot, theta_ddot);
+}
+
+aero::WingMotion wing_motion(const control::AngleSample& phi, double c, double s,
+                             double theta_dot, double theta_ddot) {
   aero::WingMotion m;
   m.omega_w = {phi.rate * c, theta_dot, phi.rate * s};  // Eq. (2.4)
   m.omega_dot_w = {phi.accel * c - phi.rate * theta_dot * s, theta_ddot,
@@ -37,7 +41,10 @@ double kinetic_energy(const WingInertia& J, double phi_dot, double theta, double
 }
 
 PitchDynamics::PitchDynamics(const WingModel& model) : model_(model) {
-  if (model.added_inertia == AddedInertia::kImplicit) j_add_implicit_ = model.added_inertia_value();
+  if (model.aero == AeroModel::kQs && model.added_inertia == AddedInertia::kImplicit) {
+    j_add_implicit_ = model.added_inertia_value();
+    dtau_dthdd_ = aero::qs_added_mass_increment(model.elements, model.qs, {0, 1, 0}).moment_w[aero::kAdd];
+  }
 }
 
 PitchDynamics::Load PitchDynamics::load(double t, const State& y) const {
@@ -53,19 +60,29 @@ double PitchDynamics::theta_ddot(double t, const State& y, const Load& load) con
 
 double PitchDynamics::theta_ddot(const control::AngleSample& phi, const State& y,
                                  const Load& load) const {
-  const WingInertia& J = model_.inertia;
-  const double th = y[0], thd = y[1];
-  const double tau_hinge = -model_.hinge.stiffness * th - limit_torque(model_.hinge.limit, th, thd);
-  const double tau_ae_y = load.moment_total().y();
-  // Eq. (2.7) / (2.25): (J_y + J_add) θ̈ = τ_ae,y/add + τ_hinge - J_xy cos θ φ̈ + ½(J_z - J_x) φ̇² sin 2θ
-  // (J_z - J_x = J_y for a thin plate, which is the printed form).
-  const double rhs = tau_ae_y + tau_hinge - J.Jxy * std::cos(th) * phi.accel +
-                     0.5 * (J.Jz - J.Jx) * phi.rate * phi.rate * std::sin(2 * th);
-  return rhs / (J.Jy + j_add_implicit_);
+  return pitch_accel(phi, std::cos(y[0]), std::sin(y[0]), y[0], y[1], load.moment_total().y());
 }
 
-PitchDynamics::Load PitchDynamics::full_load(double t, const State& y, double theta_ddot) const {
-  Load L = load(t, y);
+double PitchDynamics::pitch_accel(const control::AngleSample& phi, double c, double s, double th,
+                                  double thd, double tau_ae_y) const {
+  const WingInertia& J = model_.inertia;
+  const double tau_hinge = -model_.hinge.stiffness * th - limit_torque(model_.hinge.limit, th, thd);
+  // Eq. (2.7) / (2.25): (J_y + J_add) θ̈ = τ_ae,y/add + τ_hinge - J_xy cos θ φ̈ + ½(J_z - J_x) φ̇² sin 2θ
+  // (J_z - J_x = J_y for a thin plate, which is the printed form).
+  return (tau_ae_y + tau_hinge - J.Jxy * c * phi.accel + (J.Jz - J.Jx) * phi.rate * phi.rate * s * c) /
+         (J.Jy + j_add_implicit_);
+}
+
+double PitchDynamics::drive_torque(const control::AngleSample& phi, double c, double s,
+                                   double thd, double th_dd, const aero::Vec3& tau_ae) const {
+  const WingInertia& J = model_.inertia;
+  // Eq. (2.8): τ_drv = (J_x cos²θ + J_z sin²θ) φ̈ + (J_z - J_x) φ̇ θ̇ sin 2θ
+  //                   + J_xy (θ̈ cos θ - θ̇² sin θ) - τ_ae·e_x0,  e_x0 = [cos θ, 0, sin θ] in F_w.
+  return (J.Jx * c * c + J.Jz * s * s) * phi.accel + (J.Jz - J.Jx) * phi.rate * thd * 2 * s * c +
+         J.Jxy * (th_dd * c - thd * thd * s) - (tau_ae.x() * c + tau_ae.z() * s);
+}
+
+PitchDynamics::Load PitchDynamics::full_load(Load L, double theta_ddot) const {
   if (model_.aero == AeroModel::kQs && model_.added_inertia == AddedInertia::kImplicit) {
     const Load d = aero::qs_added_mass_increment(model_.elements, model_.qs, {0, theta_ddot, 0});
     L.force[aero::kAdd] += d.force[aero::kAdd];
@@ -76,27 +93,32 @@ PitchDynamics::Load PitchDynamics::full_load(double t, const State& y, double th
 
 double PitchDynamics::drive_torque(const control::AngleSample& phi, const State& y,
                                    double theta_ddot, const Load& full) const {
-  const WingInertia& J = model_.inertia;
-  const double th = y[0], thd = y[1];
-  const double c = std::cos(th), s = std::sin(th);
-  const aero::Vec3 tau = full.moment_total();
-  const double tau_ae_x0 = tau.x() * c + tau.z() * s;  // τ_ae · e_x0
-  // Eq. (2.8): τ_drv = (J_x cos²θ + J_z sin²θ) φ̈ + (J_z - J_x) φ̇ θ̇ sin 2θ + J_xy(θ̈ cos θ - θ̇² sin θ) - τ_ae,x0
-  return (J.Jx * c * c + J.Jz * s * s) * phi.accel + (J.Jz - J.Jx) * phi.rate * thd * std::sin(2 * th) +
-         J.Jxy * (theta_ddot * c - thd * thd * s) - tau_ae_x0;
+  return drive_torque(phi, std::cos(y[0]), std::sin(y[0]), y[1], theta_ddot, full.moment_total());
+}
+
+PitchDynamics::State PitchDynamics::derivative(const control::AngleSample& phi, double c,
+                                               double s, const State& y, const Load& load) const {
+  const aero::Vec3 tau = load.moment_total();
+  const double th_dd = pitch_accel(phi, c, s, y[0], y[1], tau.y());
+  // The drive torque needs the full loads: add the θ̈ part of the added-mass term to the load
+  // (exact, since that term is linear in θ̈; zero in the lagged form, whose load includes it).
+  const aero::Vec3 tau_full = tau + th_dd * dtau_dthdd_;
+  return {y[1], th_dd, drive_torque(phi, c, s, y[1], th_dd, tau_full) * phi.rate};
 }
 
 PitchDynamics::State PitchDynamics::derivative(double t, const State& y, const Load& load) const {
+  return derivative(model_.flap.evaluate(t), std::cos(y[0]), std::sin(y[0]), y, load);
+}
+
+PitchDynamics::State PitchDynamics::rhs(double t, const State& y) const {
   const auto phi = model_.flap.evaluate(t);
-  const double th_dd = theta_ddot(phi, y, load);
-  // The drive torque needs the full loads: add the θ̈ part of the added-mass term to the frozen
-  // load (exact, since that term is linear in θ̈).
-  Load full = load;
-  if (model_.aero == AeroModel::kQs && model_.added_inertia == AddedInertia::kImplicit) {
-    const Load d = aero::qs_added_mass_increment(model_.elements, model_.qs, {0, th_dd, 0});
-    full.moment_w[aero::kAdd] += d.moment_w[aero::kAdd];
+  const double c = std::cos(y[0]), s = std::sin(y[0]);
+  Load L;
+  if (model_.aero == AeroModel::kQs) {
+    const double th_dd = model_.added_inertia == AddedInertia::kLagged ? theta_ddot_lag_ : 0.0;
+    L = aero::qs_loads(model_.elements, model_.qs, wing_motion(phi, c, s, y[1], th_dd));
   }
-  return {y[1], th_dd, drive_torque(phi, y, th_dd, full) * phi.rate};
+  return derivative(phi, c, s, y, L);
 }
 
 void PitchDynamics::after_step(double t, State& y) {

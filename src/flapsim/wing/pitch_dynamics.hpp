@@ -18,6 +18,9 @@ namespace flapsim::wing {
 /// ω = [φ̇ cos θ, θ̇, φ̇ sin θ] in F_w, ω̇ its component-wise derivative (root at rest).
 aero::WingMotion wing_motion(const control::AngleSample& phi, double theta, double theta_dot,
                              double theta_ddot);
+/// The same with cos θ and sin θ already known.
+aero::WingMotion wing_motion(const control::AngleSample& phi, double cos_theta, double sin_theta,
+                             double theta_dot, double theta_ddot);
 
 /// Extra hinge torque of the enlarged stiffness–damping limit, Eq. (2.23) (0 inside the limit).
 double limit_torque(const HingeLimit& limit, double theta, double theta_dot);
@@ -42,13 +45,16 @@ class PitchDynamics {
   Load load(double t, const State& y) const;
   /// ẏ for the given (possibly frozen) load: Eq. (2.10) / (2.25) and Ẇ = τ_drive φ̇.
   State derivative(double t, const State& y, const Load& load) const;
+  /// derivative(t, y, load(t, y)) in one pass: the profile and the trigonometry of θ once.
+  State rhs(double t, const State& y) const;
   /// Post-step hook: geometric limiter (2.22) and the lagged θ̈ of the explicit form.
   void after_step(double t, State& y);
 
   /// Pitch acceleration for a load (the second component of derivative()).
   double theta_ddot(double t, const State& y, const Load& load) const;
-  /// Full QS loads at (t, y) with the actual θ̈ included (for output).
-  Load full_load(double t, const State& y, double theta_ddot) const;
+  /// Adds the θ̈ part of the added-mass term to a load from load() (for output). Exact: that
+  /// term is linear in θ̈.
+  Load full_load(Load load, double theta_ddot) const;
   /// Flap driving torque of Eq. (2.8) for full loads.
   double drive_torque(const control::AngleSample& phi, const State& y, double theta_ddot,
                       const Load& full) const;
@@ -58,9 +64,18 @@ class PitchDynamics {
 
  private:
   double theta_ddot(const control::AngleSample& phi, const State& y, const Load& load) const;
+  // Eq. (2.7)/(2.25) and Eq. (2.8) with cos θ and sin θ known.
+  double pitch_accel(const control::AngleSample& phi, double c, double s, double th, double thd,
+                     double tau_ae_y) const;
+  double drive_torque(const control::AngleSample& phi, double c, double s, double thd,
+                      double th_dd, const aero::Vec3& tau_ae) const;
+  // Shared core of derivative() and rhs().
+  State derivative(const control::AngleSample& phi, double c, double s, const State& y,
+                   const Load& load) const;
 
   const WingModel& model_;
   double j_add_implicit_ = 0;  // J_add on the left-hand side (Eq. 2.25), else 0
+  aero::Vec3 dtau_dthdd_ = aero::Vec3::Zero();  // ∂τ_ae/∂θ̈ of the added-mass term (implicit form)
   double theta_ddot_lag_ = 0;  // θ̈ of the last step, lagged form only
 };
 

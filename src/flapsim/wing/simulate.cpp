@@ -110,9 +110,10 @@ WingSample make_sample(const PitchDynamics& dyn, double t, const PitchDynamics::
                                    wing_motion(s.phi, s.theta.value, s.theta.rate, th_dd))
                   : aero::QsLoads{};
   } else {
-    th_dd = dyn.theta_ddot(t, y, dyn.load(t, y));
+    const PitchDynamics::Load load = dyn.load(t, y);
+    th_dd = dyn.theta_ddot(t, y, load);
     s.theta = {y[0], y[1], th_dd};
-    s.loads = dyn.full_load(t, y, th_dd);
+    s.loads = dyn.full_load(load, th_dd);
   }
   const PitchDynamics::State yy{s.theta.value, s.theta.rate, y[2]};
   const double sn = std::sin(s.theta.value), cs = std::cos(s.theta.value);

@@ -1,0 +1,40 @@
+# flapsim: the two set-up commands of README.md.
+#   make demo   install dependencies, build, run a wing case and a sweep, write their plots
+#   make test   install dependencies, build, run the whole test suite
+BUILD     ?= build
+BUILD_TYPE ?= Release
+CMAKE_FLAGS ?=
+JOBS      ?= $(shell nproc)
+FLAPSIM    = $(BUILD)/bin/flapsim
+DEMO_DIR  ?= runs/demo
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	scripts/install-deps
+
+configure: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+demo: build
+	$(FLAPSIM) wing cases/wing/mav1_passive_p4.yaml --out $(DEMO_DIR)/mav1-passive-p4
+	$(FLAPSIM) plot $(DEMO_DIR)/mav1-passive-p4
+	$(FLAPSIM) sweep cases/wing/hinge_stiffness_study.yaml \
+	  --vary 'hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad' \
+	  --vary 'kinematics.flap.frequency=100 Hz,120 Hz' --out $(DEMO_DIR)/hinge-stiffness-sweep
+	$(FLAPSIM) plot $(DEMO_DIR)/hinge-stiffness-sweep
+	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
+
+bench: build
+	$(BUILD)/bench/flapsim_bench_wing
+
+clean:
+	rm -rf $(BUILD)
