@@ -70,7 +70,7 @@ flapsim_cli_test(wing_quiet_run_writes_run_directory_and_nothing_on_stderr 0 [[^
   --check [[test -s @TMP@/out/timeseries.csv && test -s @TMP@/out/summary.json && test -s @TMP@/out/case.yaml]]
   --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]
   --check [[grep -q '"mean_lift\[N\]"' @TMP@/out/summary.json]]
-  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -eq 3002]]
+  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -eq 602]]
   --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q '^t\[s\],phi\[rad\],theta\[rad\],']]
   --check "cmp ${SHIPPED} @TMP@/out/case.yaml"
   -- ${FLAPSIM} wing ${SHIPPED} --set time.cycles=3 --quiet --out @TMP@/out)

@@ -166,8 +166,8 @@ TEST(ShippedCase, ResolvedJsonHoldsSiValues) {
 TEST(ShippedCase, ResolvedJsonRecordsDefaultsToo) {
   const WingCase wc = load_wing_case(kShipped);
   const auto& v = wc.resolved.values;
-  // Not in the file: output_dt defaults to dt, phase to 0.
-  EXPECT_REL(v.at("time").at("output_dt").get<double>(), 1e-5, 1e-12);
+  // Not in the file: output_dt defaults to ~200 samples per cycle (5 steps of 0.01 ms), phase to 0.
+  EXPECT_REL(v.at("time").at("output_dt").get<double>(), 5e-5, 1e-12);
   EXPECT_EQ(v.at("kinematics").at("flap").at("phase").get<double>(), 0.0);
   EXPECT_REL(v.at("derived").at("t_end[s]").get<double>(), 0.1, 1e-12);
 }

@@ -249,8 +249,9 @@ TEST_F(RunWingCaseTest, ShippedCaseWritesTimeseriesSummaryAndCase) {
   const auto columns = flapsim::wing::sample_columns(wc.model);
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(split(lines[0], ','), columns);
-  // 3 cycles at 100 Hz with dt = 0.01 ms: 3000 steps plus the initial state.
-  EXPECT_EQ(lines.size(), 3002u);
+  // 3 cycles at 100 Hz, default output every 5 steps of 0.01 ms: 600 samples plus the initial
+  // state, plus the header.
+  EXPECT_EQ(lines.size(), 602u);
   const auto last = split(lines.back(), ',');
   ASSERT_EQ(last.size(), columns.size());
   EXPECT_NEAR(std::stod(last[0]), 0.03, 1e-12);

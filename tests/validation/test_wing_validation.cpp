@@ -49,6 +49,16 @@ TEST(WingValidation, PassiveP4MeanLiftWithinTwentyPercentOfReportedCfdAndQs) {
   EXPECT_LT(r.values.at("pitch_amplitude[rad]"), 1.6);
 }
 
+TEST(WingValidation, BenchmarkWingMeanLiftWithinFifteenPercentOfMeasurement) {
+  // Sec. 2.3.1: measured 71.6 mg, CFD-integrated 69.1 mg. The case replaces the measured
+  // (non-sinusoidal) flap profile and the drawn planform by approximations (see the case file).
+  const auto ref = reference();
+  const config::WingCase wc = config::load_wing_case(case_path("whitney_wood_benchmark.yaml"));
+  const wing::WingResults r = wing::simulate(wc.model, wc.run, nullptr);
+  EXPECT_NEAR(r.values.at("mean_lift[mg]"), ref.at("r1_mean_lift_measured_mg"),
+              0.15 * ref.at("r1_mean_lift_measured_mg"));
+}
+
 TEST(WingValidation, AddedPitchInertiaMatchesReportedMagnitudesInAirAndWater) {
   const auto ref = reference();
   config::WingCase wc = config::load_wing_case(case_path("underwater_13hz.yaml"));

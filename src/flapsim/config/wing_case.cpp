@@ -278,7 +278,12 @@ WingCase load_wing_case(const std::string& file,
   const double dt_default = freq > 0 ? 1.0 / (1000.0 * freq) : run.t_end / 1e5;
   run.steps.dt = time.quantity_or("dt", kTime, dt_default, Bounds::positive());
   if (run.steps.dt > run.t_end) time.fail("dt", "time step is longer than the run");
-  run.steps.output_dt = time.quantity_or("output_dt", kTime, run.steps.dt, Bounds::positive());
+  // Default output: every step, or about 200 samples per cycle when steps are finer than that
+  // (smooth plots, cycle averages converged; a whole multiple of dt).
+  const double out_default =
+      freq > 0 ? run.steps.dt * std::max(1.0, std::round(1.0 / (200.0 * freq) / run.steps.dt))
+               : run.steps.dt;
+  run.steps.output_dt = time.quantity_or("output_dt", kTime, out_default, Bounds::positive());
   run.steps.rtol = time.quantity_or("rtol", kOne, 1e-8, Bounds::positive());
   run.steps.atol = time.quantity_or("atol", kOne, 1e-10, Bounds::positive());
   if (run.steps.scheme != Scheme::kDormandPrince) {
