@@ -1,5 +1,7 @@
 # Pitch-angle limit by the enlarged stiffness-damping of Sec. 2.3.5 (Eq. 2.23; spec/cases.md R5):
-# theta_limit = pi/6 with k_c = 10 uN*m/rad and c_c = 0.01 uN*m*s (Table 3.4 values). Reported:
+# theta_limit = pi/6 (as for the geometric limiter, R5) with k_c = 10 uN*m/rad and
+# c_c = 0.01 uN*m*s/rad (the correction values of Table 3.4; its theta_limit 0.55 rad is for
+# MAV II in water). Reported:
 # curves similar to the geometric limiter, without its acceleration spikes.
 # The dissertation does not restate the wing and flapping of this study; its time axis matches the
 # underwater study (Sec. 2.3.6), so this case uses that wing and profile (see underwater_13hz.yaml).

@@ -511,3 +511,25 @@ TEST_F(WrittenCase, MinimalPassiveCaseLoads) {
 }
 
 }  // namespace
+
+namespace flapsim::config {
+namespace {
+
+// A measured flap record of several strokes: the frequency is cycles_in_table / table span.
+TEST_F(WrittenCase, TabulatedRecordOfSeveralStrokesTakesItsFrequencyFromCyclesInTable) {
+  std::string csv = "t[ms],phi[deg]\n";
+  for (int i = 0; i <= 120; ++i)
+    csv += std::to_string(30.0 * i / 120) + "," + std::to_string(60 * std::sin(2 * kPi * 3 * i / 120.0)) + "\n";
+  write("record.csv", csv);
+  std::string text = kMinimalPassive;
+  text.replace(text.find("    type: sinusoid\n    amplitude: 60 deg\n    frequency: 100 Hz\n"),
+               std::string("    type: sinusoid\n    amplitude: 60 deg\n    frequency: 100 Hz\n").size(),
+               "    type: table\n    file: record.csv\n    cycles_in_table: 3\n");
+  const WingCase wc = load_wing_case(write("case.yaml", text));
+  EXPECT_NEAR(wc.model.flap.frequency(), 100.0, 1e-9);
+  EXPECT_NEAR(wc.run.t_end, 0.02, 1e-12);  // time.cycles: 2
+  EXPECT_NEAR(wc.model.flap.evaluate(0.0025).value, kPi / 3, 1e-3);
+}
+
+}  // namespace
+}  // namespace flapsim::config

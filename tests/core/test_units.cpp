@@ -71,9 +71,25 @@ TEST(UnitsToSi, PlainNumbersAreTakenAsSi) {
 
 TEST(UnitsToSi, PlainExponentNotation) { EXPECT_EQ(to_si("1e-3", {"s"}), 1e-3); }
 
-TEST(UnitsToSi, RadiansAndOneAreInterchangeable) {
-  EXPECT_REL(to_si("0.5 rad", {"1"}), 0.5, 1e-12);
+TEST(UnitsToSi, RadianMayBeOmittedWhereAnAngleIsExpected) {
   EXPECT_REL(to_si("3 uN*m", {"N*m/rad"}), 3e-6, 1e-12);
+  EXPECT_REL(to_si("2 1/s", {"rad/s"}), 2.0, 1e-12);
+}
+
+// SI radians are dimensionless, so without these checks "10 Hz" would pass for 10 rad/s and
+// "628 rad/s" for 628 Hz, silently losing 2π.
+TEST(UnitsToSi, HzForAnAngularRateAndAngleUnitsForAFrequencyAreRefused) {
+  const auto message = [](const char* text, const char* si) {
+    try {
+      to_si(text, {si});
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("10 Hz", "rad/s").find("Hz is a frequency"), std::string::npos);
+  EXPECT_NE(message("628 rad/s", "1/s").find("angle unit"), std::string::npos);
+  EXPECT_NE(message("3 deg", "1").find("angle unit"), std::string::npos);
 }
 
 // A zero with a unit is an ordinary value ("phase: 0 deg", "initial.theta: 0 rad").

@@ -91,7 +91,7 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
     const double arm_py[4] = {in.x_cp * ch - dh, c.x_rot * ch - dh, 0.0, xd};
     for (int k = 0; k < kComponents; ++k) {
       L.force[k] += f[k];
-      L.moment_w[k].x() += c.C_nc * r * f[k];  // Eq. (2.19a)
+      L.moment_w[k].x() += c.C_nc * r * f[k];  // Eq. (2.19a), right wing (σ = +1, Chapter 2)
       L.moment_w[k].y() += arm_py[k] * f[k];
     }
     L.moment_w[kRot2].y() += rot2 * e.i2[i] * dr;

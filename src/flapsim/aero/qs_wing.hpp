@@ -4,6 +4,7 @@
 ///
 /// Pure functions: the wing's rigid motion in, normal force and moments about the root out.
 /// Frames: all vectors in wing axes F_w (x toward the LE, y along the pitch axis, z normal).
+/// The span runs along +y (a right wing, σ = +1 in spec §0.3); a left wing will need σ.
 
 #include <Eigen/Dense>
 #include <array>

@@ -182,9 +182,15 @@ control::Profile parse_profile(const Node& n, const std::string& base_dir) {
     return control::Profile(f);
   }
   const std::string file = resolve_path(base_dir, n.string("file"));
+  // A measured record may hold several strokes; the flapping frequency is cycles / table span.
+  const double cycles = n.quantity_or("cycles_in_table", kOne, 1.0, Bounds::positive());
   n.finish();
   try {
-    return control::Profile(control::read_profile_csv(file));
+    control::TabulatedProfile table = control::read_profile_csv(file);
+    if (!table.periodic() && n.has("cycles_in_table"))
+      n.fail("cycles_in_table", "the table is not periodic (its last angle differs from its first)");
+    table.set_cycles(cycles);
+    return control::Profile(std::move(table));
   } catch (const ConfigError& e) {
     n.fail("file", e.what());
   }
@@ -195,6 +201,7 @@ WingCase load_wing_case(const std::string& file,
   auto source = std::make_shared<Source>(Source{file, overrides});
   WingCase wc;
   wc.file = file;
+  wc.overrides = overrides;
   const YAML::Node yaml = load_yaml(file, overrides);
   const Node root(yaml, source, "", &wc.resolved);
   const std::string base_dir = fs::path(file).parent_path().string();

@@ -18,6 +18,7 @@ namespace flapsim::config {
 struct WingCase {
   std::string name;
   std::string file;
+  std::map<std::string, std::string> overrides;  ///< the --set values applied to the file
   wing::WingModel model;
   wing::RunSettings run;
   Resolved resolved;                  ///< every parameter in SI after defaults and overrides

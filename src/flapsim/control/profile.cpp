@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_spline.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -50,11 +51,13 @@ AngleSample TabulatedProfile::evaluate(double t) const {
     const double T = period();
     tt = t_.front() + std::fmod(t - t_.front(), T);
     if (tt < t_.front()) tt += T;
-  } else if (t < t_.front() || t > t_.back()) {
+  } else if (const double tol = 1e-9 * (t_.back() - t_.front());
+             t < t_.front() - tol || t > t_.back() + tol) {
     throw SimulationError(fmt::format(
         "tabulated profile evaluated at t = {:g} s, outside its table [{:g}, {:g}] s", t,
         t_.front(), t_.back()));
   }
+  if (!periodic_) tt = std::clamp(tt, t_.front(), t_.back());  // round-off at the table ends
   // A null accelerator keeps evaluation free of shared mutable state (safe across threads).
   return {gsl_spline_eval(spline_->s, tt, nullptr), gsl_spline_eval_deriv(spline_->s, tt, nullptr),
           gsl_spline_eval_deriv2(spline_->s, tt, nullptr)};
@@ -98,7 +101,7 @@ double Profile::frequency() const {
     double operator()(const Sinusoid& s) const { return s.frequency; }
     double operator()(const FourierSeries& f) const { return f.frequency; }
     double operator()(const TabulatedProfile& p) const {
-      return p.periodic() ? 1.0 / p.period() : 0.0;
+      return p.periodic() ? p.cycles() / p.period() : 0.0;
     }
   } visitor;
   return std::visit(visitor, kind_);

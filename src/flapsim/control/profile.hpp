@@ -40,13 +40,19 @@ class TabulatedProfile {
   TabulatedProfile(std::vector<double> t, std::vector<double> angle, bool periodic);
   AngleSample evaluate(double t) const;
   bool periodic() const { return periodic_; }
+  /// Time span of the table (its repetition period when periodic).
   double period() const { return t_.back() - t_.front(); }
+  /// Flapping cycles the table holds (a measured record of several strokes); frequency() is
+  /// cycles() / period().
+  double cycles() const { return cycles_; }
+  void set_cycles(double n) { cycles_ = n; }
   const std::vector<double>& times() const { return t_; }
 
  private:
   struct Spline;
   std::vector<double> t_, angle_;
   bool periodic_;
+  double cycles_ = 1;
   std::shared_ptr<const Spline> spline_;
 };
 
@@ -56,7 +62,7 @@ class Profile {
   using Kind = std::variant<Sinusoid, FourierSeries, TabulatedProfile>;
   explicit Profile(Kind kind) : kind_(std::move(kind)) {}
   AngleSample evaluate(double t) const;
-  /// Fundamental frequency [Hz]: given for sinusoid/Fourier, 1/period for a periodic table,
+  /// Fundamental frequency [Hz]: given for sinusoid/Fourier, cycles/period for a periodic table,
   /// 0 for a non-periodic table (no cycles).
   double frequency() const;
   const Kind& kind() const { return kind_; }

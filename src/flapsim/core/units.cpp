@@ -83,6 +83,17 @@ double to_si(std::string_view text, const Dimension& dim) {
     unit = trim(t.substr(num.size()));
   }
   const std::string u(unit);
+  // Radians are dimensionless, so UDUNITS would take "10 Hz" for 10 rad/s and "628 rad/s" for
+  // 628 Hz. Refuse the mix-ups instead of silently dropping a factor 2π.
+  const bool wants_angle = dim.si.find("rad") != std::string::npos;
+  const bool gives_angle = u.find("rad") != std::string::npos || u.find("deg") != std::string::npos ||
+                           u.find("°") != std::string::npos || u.find("degree") != std::string::npos;
+  if (!wants_angle && gives_angle)
+    throw std::invalid_argument("'" + std::string(t) + "' has an angle unit, but " + dim.si +
+                                " is expected");
+  if (wants_angle && u.find("Hz") != std::string::npos)
+    throw std::invalid_argument("'" + std::string(t) + "': Hz is a frequency; give an angle or "
+                                "angular rate in rad or deg (e.g. rad/s)");
   UnitSystem& us = UnitSystem::instance();
   std::lock_guard lock(us.mutex);
   UnitPtr given(ut_parse(us.system, u.c_str(), UT_UTF8));

@@ -49,31 +49,48 @@ template <class System, class Observer>
 typename System::State run(System& sys, typename System::State y, double t0, double t_end,
                            const StepSettings& s, Observer&& observe, const ProgressFn& progress = {}) {
   using State = typename System::State;
+  if (!(t_end > t0)) throw SimulationError(fmt::format("empty time span [{:g}, {:g}] s", t0, t_end));
   const double out_dt = s.output_dt > 0 ? s.output_dt : s.dt;
-  const long n_out = std::lround((t_end - t0) / out_dt);
+  // Output at t0 + k out_dt, k = 1..n_full, and once more at t_end if it is not on that grid.
+  const double span = t_end - t0;
+  const long n_full = static_cast<long>(std::floor(span / out_dt * (1 + 1e-12) + 1e-9));
+  const bool tail = span - static_cast<double>(n_full) * out_dt > 1e-9 * out_dt;
+  const auto t_at = [&](long k) {
+    return k > n_full ? t_end : t0 + static_cast<double>(k) * out_dt;
+  };
+  const long n_out = n_full + (tail ? 1 : 0);
   observe(t0, y);
   if (s.scheme != Scheme::kDormandPrince) {
     const long per_out = std::max(1L, std::lround(out_dt / s.dt));
-    const double h = out_dt / static_cast<double>(per_out);
     long step = 0;
     for (long k = 1; k <= n_out; ++k) {
-      for (long j = 0; j < per_out; ++j, ++step) {
-        const double t = t0 + static_cast<double>(step) * h;
+      const double ta = t_at(k - 1), tb = t_at(k);
+      // Whole output intervals take per_out equal steps; the tail interval as many as keep h <= dt.
+      const long m = k <= n_full ? per_out
+                                 : std::max(1L, static_cast<long>(std::ceil((tb - ta) / s.dt - 1e-9)));
+      const double h = (tb - ta) / static_cast<double>(m);
+      for (long j = 0; j < m; ++j, ++step) {
+        const double t = ta + static_cast<double>(j) * h;
         if (s.scheme == Scheme::kModifiedEuler) modified_euler_step(sys, t, y, h);
         else rk4_step(sys, t, y, h);
         if constexpr (detail::has_after_step<System>) sys.after_step(t + h, y);
         detail::check_finite(y, t + h);
         if (progress && (step & 1023) == 1023) progress(t + h);
       }
-      observe(t0 + static_cast<double>(k) * out_dt, y);
+      observe(tb, y);
     }
     return y;
+  }
+  if constexpr (detail::has_after_step<System>) {
+    // A post-step projection would invalidate the dense output between steps.
+    if (sys.projects_after_step())
+      throw SimulationError("the adaptive scheme cannot apply a post-step projection (limiter, "
+                            "lagged added mass); use a fixed-step scheme");
   }
   namespace odeint = boost::numeric::odeint;
   auto stepper = odeint::make_dense_output(s.atol, s.rtol, odeint::runge_kutta_dopri5<State>());
   FullRhs<System> rhs{&sys};
   stepper.initialize(y, t0, s.dt);
-  const auto t_at = [&](long i) { return t0 + static_cast<double>(i) * out_dt; };
   long k = 1, steps = 0;
   State yo = y;
   while (k <= n_out) {

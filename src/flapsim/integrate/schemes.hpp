@@ -8,7 +8,8 @@
 ///   Load  load(double t, const State& y) const;
 ///   State derivative(double t, const State& y, const Load& load) const;
 /// and optionally `void after_step(double t, State& y)` (a post-step projection such as the
-/// geometric pitch limiter of Eq. 2.22).
+/// geometric pitch limiter of Eq. 2.22) with `bool projects_after_step() const` saying whether it
+/// changes anything (the adaptive scheme refuses systems that do).
 ///
 /// RK4 and Dormand–Prince come from Boost.Odeint; the dissertation's incomplete modified Euler
 /// scheme (Eq. 2.11) has no library implementation and is written here.

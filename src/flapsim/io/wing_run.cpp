@@ -26,6 +26,7 @@ nlohmann::json wing_summary(const config::WingCase& wc, const wing::WingResults*
   s["status"] = status;
   if (!message.empty()) s["message"] = message;
   s["case_file"] = wc.file;
+  s["overrides"] = wc.overrides;  // case.yaml is the file as given; these were applied on top
   s["case"] = wc.resolved.values;
   s["case"]["name"] = wc.name;
   s["units"] = wc.resolved.units;

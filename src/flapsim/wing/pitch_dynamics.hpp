@@ -49,6 +49,11 @@ class PitchDynamics {
   State rhs(double t, const State& y) const;
   /// Post-step hook: geometric limiter (2.22) and the lagged θ̈ of the explicit form.
   void after_step(double t, State& y);
+  /// Whether after_step() changes anything for this model.
+  bool projects_after_step() const {
+    return model_.hinge.limit.kind == HingeLimit::Kind::kGeometric ||
+           model_.added_inertia == AddedInertia::kLagged;
+  }
 
   /// Pitch acceleration for a load (the second component of derivative()).
   double theta_ddot(double t, const State& y, const Load& load) const;

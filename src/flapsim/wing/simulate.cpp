@@ -1,5 +1,7 @@
 #include "flapsim/wing/simulate.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "flapsim/core/constants.hpp"
@@ -37,6 +39,7 @@ void CycleStatistics::add(const WingSample& s) {
   has_inertial_ = s.lift_inertial.has_value();
   if (!started_) {
     started_ = true;
+    first_t_ = s.t;
     work_start_ = s.work_drive;
   } else {
     const double h = s.t - prev_.t;
@@ -59,11 +62,20 @@ WingResults CycleStatistics::finish() const {
   WingResults r;
   r.window_start = t0_;
   r.window_end = t1_;
-  r.cycles = freq_ > 0 ? (t1_ - t0_) * freq_ : 0;
   if (duration_ <= 0) {
     r.notes.push_back("no averages: the run is shorter than the start-up cycles plus one cycle");
     return r;
   }
+  // The samples span [first sample >= t0, last sample <= t1]: whole cycles only when the period
+  // is a multiple of the output spacing.
+  r.window_start = first_t_;
+  r.window_end = prev_.t;
+  r.cycles = freq_ > 0 ? duration_ * freq_ : 0;
+  if (freq_ > 0 && std::abs(r.cycles - std::round(r.cycles)) > 1e-6)
+    r.notes.push_back(fmt::format(
+        "the averaging window holds {:.6g} cycles, not a whole number: the flapping period is "
+        "not a multiple of time.output_dt",
+        r.cycles));
   const auto mean = [&](int k) { return integrals_[k] / duration_; };
   auto& v = r.values;
   const double to_mg = constants::mg_per_kg / constants::g;
@@ -163,16 +175,18 @@ WingResults simulate(const WingModel& model, const RunSettings& settings, const 
     // Active mode (Sec. 2.3.3): nothing to integrate; the actuator work is accumulated by the
     // trapezoidal rule over the samples.
     const double h = settings.steps.output_dt > 0 ? settings.steps.output_dt : settings.steps.dt;
-    const long n = std::lround(settings.t_end / h);
-    double work = 0, prev_power = 0;
-    for (long k = 0; k <= n; ++k) {
-      const double t = static_cast<double>(k) * h;
+    const long n_full = static_cast<long>(std::floor(settings.t_end / h * (1 + 1e-12) + 1e-9));
+    const bool tail = settings.t_end - static_cast<double>(n_full) * h > 1e-9 * h;
+    double work = 0, prev_power = 0, prev_t = 0;
+    for (long k = 0; k <= n_full + (tail ? 1 : 0); ++k) {
+      const double t = k > n_full ? settings.t_end : static_cast<double>(k) * h;
       WingSample s = make_sample(dyn, t, {0, 0, work});
       if (k > 0) {
-        work += 0.5 * h * (prev_power + s.power);
+        work += 0.5 * (t - prev_t) * (prev_power + s.power);
         s.work_drive = work;
       }
       prev_power = s.power;
+      prev_t = t;
       emit(s);
       if (progress && (k & 1023) == 1023) progress(t);
     }

@@ -29,8 +29,8 @@ struct RunSettings {
 /// Results keyed like output columns ("mean_lift[N]"), plus the window they were taken over.
 struct WingResults {
   std::map<std::string, double> values;
-  double window_start = 0, window_end = 0;  ///< averaging window [s]
-  double cycles = 0;                        ///< whole cycles in the window
+  double window_start = 0, window_end = 0;  ///< first and last sample averaged over [s]
+  double cycles = 0;                        ///< flapping cycles in the window
   std::vector<std::string> notes;           ///< what could not be computed, and why
 };
 
@@ -44,6 +44,7 @@ class CycleStatistics {
  private:
   double t0_, t1_, freq_;
   bool started_ = false;
+  double first_t_ = 0;
   WingSample prev_{};
   double duration_ = 0;
   // Integrands: lift, drag, |drag|, θ, normal force, 4 lift components, inertial lift.

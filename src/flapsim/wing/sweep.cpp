@@ -92,16 +92,18 @@ std::vector<SweepCell> run_sweep(const std::string& case_file,
             run_dir_root.empty()
                 ? simulate(cases[i].model, cases[i].run, nullptr)
                 : io::run_wing_case(cases[i], fmt::format("{}/cell-{:04d}", run_dir_root, i));
-      } catch (const Error& e) {
+      } catch (const std::exception& e) {  // anything, so that one cell cannot end the sweep
         cells[i].status = "failed";
         cells[i].message = e.what();
       }
     }
   };
   const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(n)));
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  {
+    std::vector<std::jthread> pool;  // joined at the end of this block, before `cells` is returned
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+  }
   return cells;
 }
 
