@@ -12,7 +12,7 @@ function(flapsim_test_module name)
 endfunction()
 
 flapsim_test_module(core core/test_units.cpp)
-flapsim_test_module(config config/test_wing_case.cpp)
+flapsim_test_module(config config/test_wing_case.cpp config/test_shipped_cases.cpp)
 flapsim_test_module(control control/test_profile.cpp)
 flapsim_test_module(aero aero/test_planform.cpp aero/test_qs_wing.cpp)
 flapsim_test_module(integrate integrate/test_convergence.cpp integrate/test_driver.cpp)
