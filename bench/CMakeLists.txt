@@ -1,3 +1,8 @@
 add_executable(flapsim_bench_wing bench_wing.cpp)
 target_link_libraries(flapsim_bench_wing PRIVATE flapsim flapsim_warnings benchmark::benchmark)
 target_compile_definitions(flapsim_bench_wing PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(mujoco REQUIRED CONFIG)
+add_executable(flapsim_bench_mav bench_mav.cpp)
+target_include_directories(flapsim_bench_mav PRIVATE ${PROJECT_SOURCE_DIR}/tests/mav)
+target_link_libraries(flapsim_bench_mav PRIVATE flapsim flapsim_warnings benchmark::benchmark mujoco::mujoco)

@@ -21,3 +21,8 @@ flapsim_test_module(io io/test_recorder.cpp)
 flapsim_test_module(validation validation/test_wing_validation.cpp)
 
 add_subdirectory(cli)
+
+# Whole vehicle: checked against MuJoCo (the independent multibody engine of issue 3).
+find_package(mujoco REQUIRED CONFIG)
+flapsim_test_module(mav mav/test_multibody.cpp)
+target_link_libraries(flapsim_mav_tests PRIVATE mujoco::mujoco)

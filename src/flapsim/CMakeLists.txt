@@ -10,6 +10,8 @@ add_library(flapsim
   core/units.cpp
   integrate/schemes.cpp
   io/csv_recorder.cpp
+  mav/mav_model.cpp
+  mav/multibody.cpp
   io/run_directory.cpp
   io/wing_run.cpp
   wing/analytic.cpp

@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// Equations of motion of the 10-coordinate vehicle, M(q) q̈ + C(q, q̇) q̇ + D(q, q̇) = 0 (Eq. 3.21),
+/// in the Jacobian form of the alternative Lagrange equations (3.7): for each body k (body, wing 1,
+/// wing 2) with CoM velocity Jacobian J_v,k (F0) and angular-velocity Jacobian J_ω,k (own frame),
+///   M     = Σ J_v,kᵀ m_k J_v,k + J_ω,kᵀ J_k J_ω,k                       (Appendix A, M_1..M_4)
+///   C q̇   = Σ J_v,kᵀ m_k a⁰_k + J_ω,kᵀ (J_k α⁰_k + ω_k × J_k ω_k)       (Appendix A, C_1..C_4)
+/// where a⁰, α⁰ are the accelerations at q̈ = 0; the gyroscopic term is the spec's shortcut
+/// (d/dt ∂ω/∂q̇ − ∂ω/∂q)ᵀ J ω = (∂ω/∂q̇)ᵀ (ω × J ω) (§2.2).
+///
+/// Coordinates (spec §2.1): q = [x_b, y_b, z_b, φ_b, θ_b, ψ_b, φ_1, θ_1, φ_2, θ_2], body attitude
+/// R_b = R_x(φ_b) R_y(θ_b) R_z(ψ_b) (yaw about x_b, pitch, roll about z0'), wing attitude
+/// R_i = R_y(θ_i) R_x(φ_i) relative to the body.
+
+#include <array>
+
+#include "flapsim/mav/mav_model.hpp"
+
+namespace flapsim::mav {
+
+using Vec10 = Eigen::Matrix<double, 10, 1>;
+using Mat10 = Eigen::Matrix<double, 10, 10>;
+using Jac = Eigen::Matrix<double, 3, 10>;
+
+/// Indices into q.
+enum Coordinate { kXb = 0, kYb, kZb, kPhiB, kThetaB, kPsiB, kPhi1, kTheta1, kPhi2, kTheta2 };
+/// Index of φ_i and θ_i for wing i = 0, 1 (spec: rows 7 + 2(i-1) and 8 + 2(i-1), 1-based).
+constexpr int flap_index(int i) { return kPhi1 + 2 * i; }
+constexpr int pitch_index(int i) { return kTheta1 + 2 * i; }
+
+/// Everything the equations need that follows from (q, q̇), computed once per evaluation.
+struct Kinematics {
+  Mat3 R_b, T_b, T_b_dot;               ///< body attitude (A.1a), rate map (3.11) and its rate
+  std::array<Mat3, 2> R_w;              ///< wing attitude relative to the body (A.1b)
+  std::array<Eigen::Matrix<double, 3, 2>, 2> T_w, T_w_dot;  ///< (3.15) and its rate
+  Vec3 omega_b;                         ///< body angular velocity, F_b
+  std::array<Vec3, 2> omega_w;          ///< wing angular velocity, F_i (3.14)
+  std::array<Vec3, 2> r_com_w;          ///< wing CoM position, F0 (3.16)
+  Jac Jv_b, Jw_b;                       ///< body Jacobians (A.3)
+  std::array<Jac, 2> Jv_w, Jw_w, Jv_root;  ///< wing CoM, wing angular, wing-root Jacobians (A.3)
+  Vec3 alpha0_b;                        ///< body angular acceleration at q̈ = 0, F_b
+  std::array<Vec3, 2> alpha0_w, a0_w;   ///< wing angular (F_i) and CoM (F0) accelerations at q̈ = 0
+};
+
+Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd);
+
+/// Rate map T_b of Eq. (3.11): ω_b (F_b) = T_b [φ̇_b, θ̇_b, ψ̇_b]; singular at θ_b = ±π/2.
+Mat3 body_rate_map(double phi_b, double theta_b);
+
+/// Mass matrix M(q) (symmetric positive definite away from θ_b = ±π/2).
+Mat10 mass_matrix(const MavModel& m, const Kinematics& k);
+/// Coriolis and centrifugal forces C(q, q̇) q̇.
+Vec10 velocity_forces(const MavModel& m, const Kinematics& k);
+/// Gravity and hinge-spring forces (∂V/∂q)ᵀ, Eqs. (3.19), (A.11): Σ m_k g J_v,kᵀ u + k_h θ_i.
+Vec10 potential_forces(const MavModel& m, const Kinematics& k, const Vec10& q);
+
+/// Kinetic energy (3.1) and potential energy (3.18).
+double kinetic_energy(const MavModel& m, const Kinematics& k, const Vec10& qd);
+double potential_energy(const MavModel& m, const Kinematics& k, const Vec10& q);
+
+/// External loads: body force (F0) and moment about the body CoM (F_b); wing force (F0) and
+/// moment about the wing root (F_i), as in Eq. (3.20).
+struct ExternalLoads {
+  Vec3 f_body_0 = Vec3::Zero();
+  Vec3 tau_body_b = Vec3::Zero();
+  std::array<Vec3, 2> f_wing_0{Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, 2> tau_wing_i{Vec3::Zero(), Vec3::Zero()};
+};
+
+/// Generalized forces of the loads, p_f + p_τ,1 of Eq. (3.23).
+Vec10 generalized_forces(const Kinematics& k, const ExternalLoads& loads);
+
+/// Accelerations of the reduced model (3.27): φ_i(t) prescribed (φ, φ̇ already in q, q̇), the 8
+/// other coordinates free. Returns the full q̈ (with the prescribed φ̈) and the flapping drive
+/// torques of Eq. (3.26).
+struct PrescribedFlapAccel {
+  Vec10 qdd;
+  std::array<double, 2> drive_torque{};
+};
+PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics& k,
+                                             const Vec10& q, const std::array<double, 2>& phi_ddot,
+                                             const ExternalLoads& loads);
+
+/// Accelerations with all 10 coordinates free and given flap torques (τ_φ,i on rows φ_i).
+Vec10 free_dynamics(const MavModel& m, const Kinematics& k, const Vec10& q,
+                    const ExternalLoads& loads, const std::array<double, 2>& flap_torque);
+
+}  // namespace flapsim::mav
