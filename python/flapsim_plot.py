@@ -5,7 +5,10 @@ Usage: flapsim_plot.py RUN_DIR [--out DIR]
 A single-wing run directory holds ``timeseries.csv`` (SI columns named
 ``name[unit]``) and ``summary.json``; it gives angles.png, forces.png,
 lift_components.png, moments.png and power.png, in plotting units (ms, deg,
-mN, uN*m, mW). A sweep directory holds ``sweep.csv``; it gives sweep.png.
+mN, uN*m, mW). A vehicle run (columns x_b[m], ...) gives body_position.png,
+body_attitude.png, wing_angles.png, drive_torques.png, wing_forces.png,
+path.png (the x-z plane) and flight.gif (an animation of the body in the x-z
+plane). A sweep directory holds ``sweep.csv``; it gives sweep.png.
 PNGs go to RUN_DIR/plots unless --out is given; each path written is printed.
 Bad input ends with a one-line ``flapsim plot: <reason>`` on stderr.
 """
@@ -32,6 +35,7 @@ DISPLAY_UNITS = {
     "N": (1e3, "mN"),
     "N*m": (1e6, "µN·m"),
     "W": (1e3, "mW"),
+    "m": (1.0, "m"),
 }
 
 LIFT_COMPONENTS = ("lift_trans[N]", "lift_rot1[N]", "lift_rot2[N]", "lift_add[N]")
@@ -98,7 +102,78 @@ TIMESERIES_FIGURES = (
             Panel("torque", ("tau_hinge[N*m]", "tau_drive[N*m]"))]),
     Figure("power.png", "Drive power",
            [Panel("power", ("power[W]",), mean="mean_power[W]")]),
+    # Vehicle runs.
+    Figure("body_position.png", "Body position (F0, x0 up)",
+           [Panel("position", ("x_b[m]", "y_b[m]", "z_b[m]"))]),
+    Figure("body_attitude.png", "Body attitude",
+           [Panel("angle", ("pitch_b[rad]", "roll_b[rad]", "yaw_b[rad]"))]),
+    Figure("wing_angles.png", "Wing angles",
+           [Panel("flap angle", ("phi_1[rad]", "phi_2[rad]")),
+            Panel("pitch angle", ("theta_1[rad]", "theta_2[rad]"))]),
+    Figure("drive_torques.png", "Flapping drive torques",
+           [Panel("torque", ("tau_drive_1[N*m]", "tau_drive_2[N*m]"))]),
+    Figure("wing_forces.png", "Aerodynamic forces on the left wing (F0)",
+           [Panel("vertical force", ("force_wing_1_x[N]",)),
+            Panel("horizontal force", ("force_wing_1_z[N]",))]),
 )
+
+
+def path_figure(series, case):
+    """The body CoM path in the x0-z0 plane (x0 up), like Fig. 3.14."""
+    fig, ax = plt.subplots(figsize=(6.0, 6.0))
+    ax.plot(series["z_b[m]"], series["x_b[m]"], lw=1.2)
+    ax.plot(series["z_b[m]"][:1], series["x_b[m]"][:1], "go", label="start")
+    ax.plot(series["z_b[m]"][-1:], series["x_b[m]"][-1:], "ro", label="end")
+    ax.set_xlabel("z_b [m]")
+    ax.set_ylabel("x_b [m] (up)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.suptitle(f"Body path — {case}" if case else "Body path")
+    fig.tight_layout()
+    return fig
+
+
+def body_axis(series, i):
+    """x_b in F0 coordinates: the first row of R_b = R_x(yaw) R_y(pitch) R_z(roll)."""
+    th, ps = series["pitch_b[rad]"][i], series["roll_b[rad]"][i]
+    return np.array([math.cos(th) * math.cos(ps), math.cos(th) * math.sin(ps), -math.sin(th)])
+
+
+def flight_animation(series, case, path, body_length, head_to_com, frames=80):
+    """GIF of the body (a segment along x_b, head marked) moving in the x0-z0 plane."""
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    x, z = series["x_b[m]"], series["z_b[m]"]
+    t = series["t[s]"]
+    idx = np.linspace(0, len(t) - 1, min(frames, len(t))).astype(int)
+    fig, ax = plt.subplots(figsize=(5.0, 5.0))
+    pad = 1.5 * body_length
+    ax.set_xlim(z.min() - pad, z.max() + pad)
+    ax.set_ylim(x.min() - pad, x.max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("z_b [m]")
+    ax.set_ylabel("x_b [m] (up)")
+    ax.grid(True, alpha=0.3)
+    trail, = ax.plot([], [], color="0.6", lw=0.8)
+    body, = ax.plot([], [], color="tab:blue", lw=3)
+    head, = ax.plot([], [], "o", color="tab:red", ms=4)
+    label = ax.set_title("")
+
+    def draw(k):
+        i = idx[k]
+        e = body_axis(series, i)
+        hx, hz = x[i] + head_to_com * e[0], z[i] + head_to_com * e[2]
+        tx, tz = x[i] - (body_length - head_to_com) * e[0], z[i] - (body_length - head_to_com) * e[2]
+        trail.set_data(z[: i + 1], x[: i + 1])
+        body.set_data([tz, hz], [tx, hx])
+        head.set_data([hz], [hx])
+        label.set_text(f"{case}  t = {t[i] * 1e3:.0f} ms" if case else f"t = {t[i] * 1e3:.0f} ms")
+        return trail, body, head, label
+
+    FuncAnimation(fig, draw, frames=len(idx), blit=False).save(path, writer=PillowWriter(fps=15))
+    plt.close(fig)
+    return path
 
 
 # ----------------------------------------------------------------- input ---
@@ -218,6 +293,15 @@ def read_summary(path):
     return name, numbers, window
 
 
+def vehicle_geometry(path):
+    """(body length, head-to-CoM) from a vehicle summary's derived values, or None."""
+    try:
+        derived = json.loads(path.read_text())["case"]["derived"]
+        return float(derived["body_length[m]"]), float(derived["head_to_com[m]"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
 def read_sweep(path):
     """Return (varied columns, arrays of the ok rows) from sweep.csv."""
     header, rows = read_table(path)
@@ -334,6 +418,11 @@ def make_plots(run_dir, out_dir):
             if figure.wanted(series):
                 fig = timeseries_figure(figure, series, case, results, window)
                 yield save(fig, out_dir / figure.filename)
+        if "x_b[m]" in series and "z_b[m]" in series:
+            yield save(path_figure(series, case), out_dir / "path.png")
+            geometry = vehicle_geometry(run_dir / "summary.json")
+            if geometry is not None and "pitch_b[rad]" in series:
+                yield flight_animation(series, case, out_dir / "flight.gif", *geometry)
     if sweep is not None:
         yield save(sweep_figure(*sweep), out_dir / "sweep.png")
 

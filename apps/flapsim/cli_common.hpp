@@ -35,6 +35,7 @@ class Progress {
 };
 
 void register_wing(CLI::App& app);
+void register_mav(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_plot(CLI::App& app);
 

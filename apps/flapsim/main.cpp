@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
   logger->set_pattern("flapsim: %^%l%$: %v");
   spdlog::set_default_logger(logger);
 
-  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing, QS aerodynamics)"};
+  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics)"};
   app.set_version_flag("--version", flapsim::io::version());
   app.require_subcommand(1);
   flapsim::cli::register_wing(app);
+  flapsim::cli::register_mav(app);
   flapsim::cli::register_sweep(app);
   flapsim::cli::register_plot(app);
   // --quiet lowers the log level before any callback runs.
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, sweep, plot)\n",
+    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, mav, sweep, plot)\n",
                  argv[1]);
     return 1;
   }

@@ -4,14 +4,18 @@ add_library(flapsim
   aero/planform.cpp
   aero/qs_coefficients.cpp
   aero/qs_wing.cpp
+  config/mav_case.cpp
   config/node.cpp
   config/wing_case.cpp
   control/profile.cpp
   core/units.cpp
   integrate/schemes.cpp
   io/csv_recorder.cpp
+  mav/flight_aero.cpp
+  mav/flight.cpp
   mav/mav_model.cpp
   mav/multibody.cpp
+  io/mav_run.cpp
   io/run_directory.cpp
   io/wing_run.cpp
   wing/analytic.cpp

@@ -70,7 +70,8 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
   // (Eq. 2.18 generalised): a_z = a0_z + r (ω̇x + ωz ωy) + x_d (ω̇y - ωz ωx).
   const double acc_r = omd.x() + om.z() * om.y();
   const double acc_xd = omd.y() - om.z() * om.x();
-  const double rot2 = -0.5 * rho * c.C_rd * wy * std::abs(wy);
+  const double wd = std::isnan(w.damping_rate) ? wy : w.damping_rate;
+  const double rot2 = -0.5 * rho * c.C_rd * wd * std::abs(wd);
   QsLoads L;
   const int ref = std::min(e.size() - 1, static_cast<int>(0.7 * e.size()));
   for (int i = 0; i < e.size(); ++i) {
@@ -121,7 +122,8 @@ QsLoads qs_loads_uniform(const BladeElements& e, const QsModel& m, const WingMot
   L.force[kRot1] = k_r1 * s.r_c2;
   L.moment_w[kRot1] = Vec3(c.C_nc * k_r1 * s.r2_c2, k_r1 * (c.x_rot * s.r_c3 - s.dh_r_c2), 0);
 
-  const double k_r2 = -0.5 * rho * c.C_rd * wy * std::abs(wy);  // (2.13c)
+  const double wd = std::isnan(w.damping_rate) ? wy : w.damping_rate;
+  const double k_r2 = -0.5 * rho * c.C_rd * wd * std::abs(wd);  // (2.13c)
   L.force[kRot2] = k_r2 * s.i1;
   L.moment_w[kRot2] = Vec3(c.C_nc * k_r2 * s.r_i1, k_r2 * s.i2, 0);
 
@@ -137,6 +139,24 @@ QsLoads qs_loads_uniform(const BladeElements& e, const QsModel& m, const WingMot
 
 QsLoads qs_loads(const BladeElements& e, const QsModel& m, const WingMotion& w) {
   return w.v_root_w.isZero(0.0) ? qs_loads_uniform(e, m, w) : qs_loads_elementwise(e, m, w);
+}
+
+WingMotion mirrored(const WingMotion& w) {
+  const Vec3 M(1, -1, 1);
+  WingMotion m = w;
+  m.omega_w = -M.cwiseProduct(w.omega_w);
+  m.omega_dot_w = -M.cwiseProduct(w.omega_dot_w);
+  m.v_root_w = M.cwiseProduct(w.v_root_w);
+  m.a_root_w = M.cwiseProduct(w.a_root_w);
+  // damping_rate is a rate about y, and the y component of -M ω is ω_y itself: unchanged.
+  return m;
+}
+
+QsLoads mirrored(const QsLoads& L) {
+  const Vec3 M(1, -1, 1);
+  QsLoads out = L;  // normal forces along z are unchanged by the mirror
+  for (auto& tau : out.moment_w) tau = -M.cwiseProduct(tau);
+  return out;
 }
 
 double added_pitch_inertia(const BladeElements& e, const QsModel& m) {

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <limits>
 
 #include "flapsim/aero/blade_elements.hpp"
 #include "flapsim/aero/qs_coefficients.hpp"
@@ -22,7 +23,14 @@ struct WingMotion {
   Vec3 omega_dot_w = Vec3::Zero();  ///< its time derivative (components in F_w)
   Vec3 v_root_w = Vec3::Zero();     ///< velocity of the root point relative to the still fluid
   Vec3 a_root_w = Vec3::Zero();     ///< acceleration of the root point
+  /// Rate in the rotational-damping term (2.13c); NaN: ω_y. In free flight the spec keeps the
+  /// pitch rate relative to the body there (§2.11), while (2.13b) uses ω_y.
+  double damping_rate = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// The same motion seen in the mirror y -> -y (M = diag(1, -1, 1)): a left wing evaluated as the
+/// right wing the blade elements describe. Vectors map as M v, pseudovectors (ω, ω̇) as -M ω.
+WingMotion mirrored(const WingMotion& w);
 
 /// The four QS components of Eq. (2.12).
 enum Component { kTrans = 0, kRot1 = 1, kRot2 = 2, kAdd = 3 };
@@ -79,6 +87,9 @@ namespace flapsim::aero {
 /// Change of the QS loads when the wing's angular acceleration changes by d_omega_dot_w and the
 /// root acceleration by d_a_root_w: only the added-mass term (2.13d) depends on them, linearly.
 /// Lets a solver evaluate the loads once without the unknown θ̈ and add its part afterwards.
+/// Loads of a mirrored wing mapped back: forces are vectors (M f), moments pseudovectors (-M τ).
+QsLoads mirrored(const QsLoads& L);
+
 QsLoads qs_added_mass_increment(const BladeElements& e, const QsModel& m, const Vec3& d_omega_dot_w,
                                 const Vec3& d_a_root_w = Vec3::Zero());
 

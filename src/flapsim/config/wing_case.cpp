@@ -23,6 +23,8 @@ std::string resolve_path(const std::string& base_dir, const std::string& f) {
   return p.is_absolute() ? f : (fs::path(base_dir) / p).lexically_normal().string();
 }
 
+}  // namespace
+
 aero::Planform parse_planform(const Node& n, const std::string& base_dir,
                               std::optional<double> preset_le_offset) {
   const std::string shape =
@@ -54,6 +56,8 @@ aero::Planform parse_planform(const Node& n, const std::string& base_dir,
   n.finish();
   return aero::Planform::analytic(s, span, chord, le, exponent);
 }
+
+namespace {
 
 wing::WingInertia parse_inertia(const Node& n, const aero::Planform& planform,
                                 std::vector<std::string>& warnings, Resolved& resolved) {
@@ -130,6 +134,8 @@ wing::Hinge parse_hinge(const Node& root, std::optional<double> preset_k, bool a
   return h;
 }
 
+}  // namespace
+
 void parse_coefficients(const Node& n, aero::QsCoefficients& c) {
   const auto coef = [&](const char* key, double& v) {
     v = n.quantity_or(key, kOne, v, Bounds::any());
@@ -157,8 +163,6 @@ void parse_coefficients(const Node& n, aero::QsCoefficients& c) {
   c.rotational = rot == "standard" ? aero::RotationalForm::kStandard : aero::RotationalForm::kSin2Alpha;
 }
 
-}  // namespace
-
 control::Profile parse_profile(const Node& n, const std::string& base_dir) {
   const std::string type = n.choice_or("type", {"sinusoid", "fourier", "table"}, "");
   if (type == "sinusoid") {
@@ -167,6 +171,12 @@ control::Profile parse_profile(const Node& n, const std::string& base_dir) {
     s.frequency = n.quantity("frequency", kFreq, Bounds::positive());
     s.phase = n.quantity_or("phase", kAngle, 0.0, Bounds::any());
     s.bias = n.quantity_or("bias", kAngle, 0.0, Bounds::any());
+    if (n.has("drift_rate")) {  // Eqs. (3.57), (3.58)
+      s.drift_rate = n.quantity("drift_rate", kRate, Bounds::any());
+      s.drift_end = n.quantity_or("drift_end", kTime, s.drift_end, Bounds::non_negative());
+    } else if (n.has("drift_end")) {
+      n.fail("drift_end", "drift_end without drift_rate has no effect");
+    }
     n.finish();
     return control::Profile(s);
   }

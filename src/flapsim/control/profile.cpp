@@ -69,7 +69,10 @@ AngleSample eval(const Sinusoid& s, double t) {
   const double w = 2 * pi * s.frequency;
   const double a = w * t + s.phase;
   const double sn = std::sin(a), cs = std::cos(a);
-  return {s.bias + s.amplitude * sn, s.amplitude * w * cs, -s.amplitude * w * w * sn};
+  const bool drifting = t < s.drift_end;  // Eq. (3.58): constant bias after t_c
+  const double bias = s.bias + s.drift_rate * (drifting ? t : s.drift_end);
+  return {bias + s.amplitude * sn, s.amplitude * w * cs + (drifting ? s.drift_rate : 0.0),
+          -s.amplitude * w * w * sn};
 }
 
 AngleSample eval(const FourierSeries& f, double t) {

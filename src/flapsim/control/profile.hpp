@@ -3,6 +3,7 @@
 /// Prescribed angle histories (flapping, and pitching in active mode): sinusoid with bias,
 /// Fourier series, and tabulated samples with smooth (cubic-spline) derivatives.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <variant>
@@ -17,12 +18,15 @@ struct AngleSample {
   double accel = 0;
 };
 
-/// angle(t) = bias + amplitude * sin(2 pi f t + phase).
+/// angle(t) = β(t) + amplitude * sin(2 pi f t + phase), with the drifting bias of Eqs. (3.57),
+/// (3.58): β(t) = bias + drift_rate * min(t, drift_end).
 struct Sinusoid {
   double amplitude = 0;
   double frequency = 0;
   double phase = 0;
   double bias = 0;
+  double drift_rate = 0;                                   ///< a_0 [rad/s]
+  double drift_end = std::numeric_limits<double>::infinity();  ///< t_c [s]
 };
 
 /// angle(t) = a0 + sum_k [a_k cos(2 pi k f t) + b_k sin(2 pi k f t)], k = 1..n.

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <stdexcept>
 #include <cstring>
 
 #include "flapsim/core/error.hpp"
@@ -28,6 +29,9 @@ CsvRecorder::~CsvRecorder() {
 }
 
 void CsvRecorder::write(const std::vector<double>& row) {
+  if (row.size() != columns_.size())
+    throw std::logic_error(fmt::format("{}: row of {} values for {} columns", path_, row.size(),
+                                       columns_.size()));
   // Check the whole row first: a refused row leaves nothing behind, not half a line.
   for (std::size_t i = 0; i < row.size(); ++i) {
     if (!std::isfinite(row[i])) {

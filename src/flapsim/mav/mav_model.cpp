@@ -62,13 +62,13 @@ MavModel mav_preset(const std::string& name) {
   MavModel m;
   m.name = name;
   if (name == "MAV_I") {
-    m.body = {60.0 * mg, sym(215.553, 0, 0, 4443.85, 0, 4443.85)};  // Table A.4
+    m.body = {60.0 * mg, sym(215.553, 0, 0, 4443.85, 0, 4443.85), 27.3 * mm, 14.5 * mm};  // A.4, A.3
     m.wings = mirrored_wings(1.192 * mg, sym(16.989, -0.261, 0, 1.268, 0, 18.254),  // Table A.2
                              Vec3(6.554, -2.5, 0.0) * mm,                         // Table A.3
                              Vec3(-0.2841, -6.902, 0) * mm,                       // Table A.1
                              1.5 * uNm);                                          // Table 2.4
   } else if (name == "MAV_II") {
-    m.body = {69.0 * mg, sym(67.0, 0, 21.3, 1272.3, 0, 1286.3)};
+    m.body = {69.0 * mg, sym(67.0, 0, 21.3, 1272.3, 0, 1286.3), 14.0 * mm, 9.0 * mm};
     m.wings = mirrored_wings(1.09 * mg, sym(17.02, -0.31, 0, 2.16, 0, 19.13),
                              Vec3(8.15, -1.235, -0.1) * mm, Vec3(-0.837, -6.041, 0) * mm,
                              2.44 * uNm);  // Table 3.2

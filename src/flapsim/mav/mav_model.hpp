@@ -18,6 +18,8 @@ namespace flapsim::mav {
 struct BodyParams {
   double mass = 0;           ///< [kg]
   Mat3 inertia = Mat3::Zero();  ///< about the CoM, in F_b [kg m^2] (tensor entries)
+  double length = 0;            ///< l_b: overall length along x_b [m] (Table A.3)
+  double head_to_com = 0;       ///< l_c: head to CoM [m] (Table A.3; spec: ambiguous, adopted)
 };
 
 /// One wing: rigid, hinged at its root to the body.

@@ -127,11 +127,8 @@ Vec10 generalized_forces(const Kinematics& k, const ExternalLoads& L) {
   return p;
 }
 
-PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics& k,
-                                             const Vec10& q, const std::array<double, 2>& phi_ddot,
-                                             const ExternalLoads& loads) {
-  const Mat10 M = mass_matrix(m, k);
-  const Vec10 h = velocity_forces(m, k) + potential_forces(m, k, q) - generalized_forces(k, loads);
+PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
+                                           const std::array<double, 2>& phi_ddot) {
   // Eq. (3.27): keep K = {1..6, 8, 10} (1-based), move the prescribed flap terms to the right.
   constexpr std::array<int, 8> K = {0, 1, 2, 3, 4, 5, kTheta1, kTheta2};
   Eigen::Matrix<double, 8, 8> Mr;
@@ -140,7 +137,7 @@ PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics
     rhs[a] = -h[K[a]] - M(K[a], kPhi1) * phi_ddot[0] - M(K[a], kPhi2) * phi_ddot[1];
     for (int b = 0; b < 8; ++b) Mr(a, b) = M(K[a], K[b]);
   }
-  const Eigen::Matrix<double, 8, 1> x = Mr.llt().solve(rhs);
+  const Eigen::Matrix<double, 8, 1> x = Mr.partialPivLu().solve(rhs);
   PrescribedFlapAccel out;
   for (int a = 0; a < 8; ++a) out.qdd[K[a]] = x[a];
   out.qdd[kPhi1] = phi_ddot[0];
@@ -151,6 +148,13 @@ PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics
     out.drive_torque[i] = M.row(j).dot(out.qdd) + h[j];
   }
   return out;
+}
+
+PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics& k,
+                                             const Vec10& q, const std::array<double, 2>& phi_ddot,
+                                             const ExternalLoads& loads) {
+  const Vec10 h = velocity_forces(m, k) + potential_forces(m, k, q) - generalized_forces(k, loads);
+  return solve_prescribed_flaps(mass_matrix(m, k), h, phi_ddot);
 }
 
 Vec10 free_dynamics(const MavModel& m, const Kinematics& k, const Vec10& q,

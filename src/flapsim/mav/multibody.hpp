@@ -81,6 +81,12 @@ PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics
                                              const Vec10& q, const std::array<double, 2>& phi_ddot,
                                              const ExternalLoads& loads);
 
+/// The elimination of (3.27) for a given total mass matrix (M, or M + M_a, which need not be
+/// symmetric) and total force h = C q̇ + ∂V/∂q − p: solves the 8 free rows, then the drive
+/// torques (3.26) from the flap rows.
+PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
+                                           const std::array<double, 2>& phi_ddot);
+
 /// Accelerations with all 10 coordinates free and given flap torques (τ_φ,i on rows φ_i).
 Vec10 free_dynamics(const MavModel& m, const Kinematics& k, const Vec10& q,
                     const ExternalLoads& loads, const std::array<double, 2>& flap_torque);

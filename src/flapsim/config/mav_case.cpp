@@ -1,0 +1,197 @@
+#include "flapsim/config/mav_case.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "flapsim/aero/qs_coefficients.hpp"
+#include "flapsim/config/wing_case.hpp"
+#include "flapsim/core/constants.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::config {
+namespace {
+
+namespace fs = std::filesystem;
+using units::Dimension;
+const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kTime{"s"}, kStiffness{"N*m/rad"},
+    kDamping{"N*m*s/rad"}, kDensity{"kg/m^3"}, kAccel{"m/s^2"}, kVolume{"m^3"}, kSpeed{"m/s"},
+    kOne{"1"};
+
+Vec3 vec3(const Node& n, const std::string& key, const Dimension& d) {
+  const auto v = n.quantity_list(key, d);
+  if (v.empty()) return Vec3::Zero();
+  if (v.size() != 3) n.fail(key, "expected a list of three values");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+void parse_wing_aero(const Node& n, const std::string& base_dir, mav::FlightAero& a) {
+  std::optional<aero::QsPreset> preset;
+  if (n.has("preset")) {
+    try {
+      preset = aero::qs_preset(n.string("preset"));
+    } catch (const ConfigError& e) {
+      n.fail("preset", e.what());
+    }
+    a.wing_qs.coefficients = preset->coefficients;
+  }
+  parse_coefficients(n, a.wing_qs.coefficients);
+  const aero::Planform p =
+      parse_planform(n.child("planform"), base_dir, preset ? preset->le_offset : std::nullopt);
+  const int n_el = n.integer_or("elements", aero::kDefaultBladeElements, 1, 100000);
+  a.wing_elements = {aero::make_blade_elements(p, n_el), aero::make_blade_elements(p, n_el)};
+  a.alpha_v = n.quantity_or("alpha_v", kOne, 1.0, Bounds::non_negative());  // (3.49)
+  a.alpha_a = n.quantity_or("alpha_a", kOne, 1.0, Bounds::non_negative());
+  n.finish();
+}
+
+void parse_body_aero(const Node& n, const mav::MavModel& v, mav::BodyAero& b) {
+  const std::string model = n.choice_or("model", {"morison", "none"}, "morison");
+  b.enabled = model == "morison";
+  if (!b.enabled) {
+    n.finish();
+    return;
+  }
+  b.diameter = n.quantity("diameter", kLength, Bounds::positive());  // d_e, Tables 3.1/3.3
+  b.length = n.quantity_or("length", kLength, v.body.length, Bounds::positive());
+  b.head_to_com = n.quantity_or("head_to_com", kLength, v.body.head_to_com, Bounds::non_negative());
+  if (b.head_to_com > b.length) n.fail("head_to_com", "longer than the body");
+  b.C_d = n.quantity_or("C_d", kOne, 1.0, Bounds::non_negative());
+  b.C_a = n.quantity_or("C_a", kOne, 1.0, Bounds::non_negative());
+  b.elements = n.integer_or("elements", 20, 1, 10000);
+  if (auto ind = n.optional_child("induced_flow")) {  // (3.51), Table 3.1
+    mav::BodyAero::InducedFlow f;
+    f.r_c = ind->quantity("r_c", kLength, Bounds::positive());
+    f.c_loc = ind->quantity("c_loc", kOne, Bounds::any());
+    f.theta_c = ind->quantity("theta_c", kAngle, Bounds::any());
+    f.phase_lag = ind->quantity_or("phase_lag", kAngle, 0.0, Bounds::any());
+    ind->finish();
+    b.induced = f;
+  }
+  n.finish();
+}
+
+}  // namespace
+
+MavCase load_mav_case(const std::string& file,
+                      const std::map<std::string, std::string>& overrides) {
+  auto source = std::make_shared<Source>(Source{file, overrides});
+  MavCase mc;
+  mc.file = file;
+  mc.overrides = overrides;
+  const YAML::Node yaml = load_yaml(file, overrides);
+  const Node root(yaml, source, "", &mc.resolved);
+  const std::string base_dir = fs::path(file).parent_path().string();
+  mc.name = root.string_or("name", fs::path(file).stem().string());
+  root.string_or("description", "");
+  root.choice_or("kind", {"mav"}, "mav");
+  mav::FlightModel& fm = mc.model;
+
+  const Node veh = root.child("vehicle");
+  try {
+    fm.vehicle = mav::mav_preset(veh.choice_or("preset", {"MAV_I", "MAV_II"}, ""));
+  } catch (const ConfigError& e) {
+    veh.fail("preset", e.what());
+  }
+  if (veh.has("hinge_stiffness")) {
+    const double k = veh.quantity("hinge_stiffness", kStiffness, Bounds::positive());
+    for (auto& w : fm.vehicle.wings) w.hinge_stiffness = k;
+  }
+  veh.finish();
+  fm.vehicle.gravity = root.quantity_or("gravity", kAccel, constants::g, Bounds::non_negative());
+
+  const Node fluid = root.has("fluid") ? root.child("fluid")
+                                       : Node(YAML::Node(YAML::NodeType::Map), source, "fluid",
+                                              &mc.resolved);
+  const std::string medium = fluid.choice_or("medium", {"air", "water"}, "air");
+  const double rho = fluid.quantity_or(
+      "density", kDensity, medium == "air" ? constants::rho_air : constants::rho_water,
+      Bounds::positive());
+  fluid.finish();
+
+  mav::FlightAero& a = fm.aero;
+  a.density = rho;
+  a.wing_qs.density = rho;
+  const Node an = root.child("aero");
+  const std::string model = an.choice_or("model", {"qs", "none"}, "qs");
+  a.wings_enabled = model == "qs";
+  if (a.wings_enabled) {
+    parse_wing_aero(an.child("wing"), base_dir, a);
+    if (auto b = an.optional_child("body")) parse_body_aero(*b, fm.vehicle, a.body);
+    const std::string coupling = an.choice_or("added_mass", {"strong", "lagged"}, "strong");
+    fm.coupling = coupling == "strong" ? mav::AddedMassCoupling::kStrong : mav::AddedMassCoupling::kLagged;
+    if (auto bu = an.optional_child("buoyancy")) {  // (3.53)
+      a.buoyancy = true;
+      const double fallback = constants::pi / 4 * a.body.diameter * a.body.diameter * fm.vehicle.body.length;
+      a.displaced_volume = bu->quantity_or("volume", kVolume, fallback, Bounds::positive());
+      if (!(a.displaced_volume > 0)) bu->fail("volume", "give the displaced volume (no body diameter)");
+      bu->finish();
+    }
+  }
+  an.finish();
+
+  if (auto lim = root.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23)
+    fm.bending.kind = wing::HingeLimit::Kind::kStiffness;
+    fm.bending.theta_limit = lim->quantity("theta_limit", kAngle, Bounds::positive());
+    fm.bending.k_c = lim->quantity("k_c", kStiffness, Bounds::any());
+    fm.bending.c_c = lim->quantity_or("c_c", kDamping, 0.0, Bounds::non_negative());
+    lim->finish();
+  }
+
+  const Node kin = root.child("kinematics");
+  fm.flap = parse_profile(kin.child("flap"), base_dir);
+  kin.finish();
+
+  if (auto init = root.optional_child("initial")) {
+    using namespace mav;
+    mc.q0.segment<3>(kXb) = vec3(*init, "position", kLength);
+    mc.q0.segment<3>(kPhiB) = vec3(*init, "attitude", kAngle);  // [yaw φ_b, pitch θ_b, roll ψ_b]
+    mc.qd0.segment<3>(kXb) = vec3(*init, "velocity", kSpeed);
+    mc.qd0.segment<3>(kPhiB) = vec3(*init, "attitude_rate", kRate);
+    mc.q0[kTheta1] = mc.q0[kTheta2] = init->quantity_or("theta", kAngle, 0.0, Bounds::any());
+    mc.qd0[kTheta1] = mc.qd0[kTheta2] = init->quantity_or("theta_dot", kRate, 0.0, Bounds::any());
+    init->finish();
+  }
+
+  const Node time = root.child("time");
+  const double f = fm.flap.frequency();
+  if (time.has("end") == time.has("cycles"))
+    time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
+  if (time.has("cycles")) {
+    if (f <= 0) time.fail("cycles", "the flapping profile is not periodic; give 'end'");
+    mc.t_end = time.quantity("cycles", kOne, Bounds::positive()) / f;
+  } else {
+    mc.t_end = time.quantity("end", kTime, Bounds::positive());
+  }
+  const std::string scheme = time.choice_or("integrator", {"rk4", "modified-euler", "dopri5"}, "rk4");
+  using integrate::Scheme;
+  mc.steps.scheme = scheme == "rk4" ? Scheme::kRk4
+                    : scheme == "modified-euler" ? Scheme::kModifiedEuler
+                                                 : Scheme::kDormandPrince;
+  // Default: 1000 steps per cycle (the dissertation's 0.1 ms at 100 Hz is 100; QS runs afford more).
+  mc.steps.dt = time.quantity_or("dt", kTime, f > 0 ? 1.0 / (1000 * f) : 1e-5, Bounds::positive());
+  if (mc.steps.dt > mc.t_end) time.fail("dt", "time step is longer than the run");
+  const double out_default =
+      f > 0 ? mc.steps.dt * std::max(1.0, std::round(1.0 / (100.0 * f) / mc.steps.dt)) : mc.steps.dt;
+  mc.steps.output_dt = time.quantity_or("output_dt", kTime, out_default, Bounds::positive());
+  mc.steps.rtol = time.quantity_or("rtol", kOne, 1e-8, Bounds::positive());
+  mc.steps.atol = time.quantity_or("atol", kOne, 1e-10, Bounds::positive());
+  if (mc.steps.scheme != Scheme::kDormandPrince) {
+    const double ratio = mc.steps.output_dt / mc.steps.dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1 - 1e-9)
+      time.fail("output_dt", fmt::format("must be a whole multiple of dt ({:g} s)", mc.steps.dt));
+  } else if (fm.coupling == mav::AddedMassCoupling::kLagged) {
+    time.fail("integrator", "aero.added_mass: lagged needs a fixed-step integrator");
+  }
+  time.finish();
+  root.finish();
+  mc.resolved.values["derived"] = {
+      {"body_length[m]", fm.vehicle.body.length},
+      {"head_to_com[m]", fm.vehicle.body.head_to_com},
+      {"total_mass[kg]", fm.vehicle.body.mass + fm.vehicle.wings[0].mass + fm.vehicle.wings[1].mass},
+      {"t_end[s]", mc.t_end}};
+  return mc;
+}
+
+}  // namespace flapsim::config

@@ -1,0 +1,128 @@
+#include "flapsim/io/mav_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "flapsim/core/constants.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/io/csv_recorder.hpp"
+#include "flapsim/io/run_directory.hpp"
+
+namespace flapsim::io {
+
+using namespace mav;
+
+std::vector<std::string> flight_columns() {
+  std::vector<std::string> c = {"t[s]", "x_b[m]", "y_b[m]", "z_b[m]",
+                                // spec §2.1: roll ψ_b about z0', pitch θ_b, yaw φ_b about x_b
+                                "roll_b[rad]", "pitch_b[rad]", "yaw_b[rad]",
+                                "phi_1[rad]", "theta_1[rad]", "phi_2[rad]", "theta_2[rad]",
+                                "x_b_dot[m/s]", "y_b_dot[m/s]", "z_b_dot[m/s]",
+                                "roll_b_dot[rad/s]", "pitch_b_dot[rad/s]", "yaw_b_dot[rad/s]",
+                                "phi_1_dot[rad/s]", "theta_1_dot[rad/s]", "phi_2_dot[rad/s]",
+                                "theta_2_dot[rad/s]", "tau_drive_1[N*m]", "tau_drive_2[N*m]",
+                                "energy[J]", "kinetic_energy[J]", "power_drive[W]"};
+  for (const char* who : {"wing_1", "wing_2", "body"})
+    for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("force_") + who + "_" + ax + "[N]");
+  for (const char* who : {"wing_1", "wing_2", "body"})
+    for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("moment_") + who + "_" + ax + "[N*m]");
+  return c;
+}
+
+void flight_values(const FlightSample& s, std::vector<double>& v) {
+  v.clear();
+  v.push_back(s.t);
+  // q order is [x, y, z, φ_b, θ_b, ψ_b, ...]; columns list roll (ψ_b), pitch, yaw (φ_b).
+  const auto angles = [&](const Vec10& x) {
+    for (int a = 0; a < 3; ++a) v.push_back(x[a]);
+    v.push_back(x[kPsiB]);
+    v.push_back(x[kThetaB]);
+    v.push_back(x[kPhiB]);
+    for (int a = kPhi1; a <= kTheta2; ++a) v.push_back(x[a]);
+  };
+  angles(s.q);
+  angles(s.qd);
+  v.push_back(s.drive_torque[0]);
+  v.push_back(s.drive_torque[1]);
+  v.push_back(s.kinetic + s.potential);
+  v.push_back(s.kinetic);
+  v.push_back(s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2]);
+  const ExternalLoads& L = s.loads.loads;
+  for (const Vec3* f : {&L.f_wing_0[0], &L.f_wing_0[1], &L.f_body_0})
+    for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
+  for (const Vec3* f : {&L.tau_wing_i[0], &L.tau_wing_i[1], &L.tau_body_b})
+    for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
+}
+
+std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std::string& dir,
+                                           const integrate::ProgressFn& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const auto summary = [&](const std::string& status, const std::string& msg,
+                           const std::map<std::string, double>* results) {
+    nlohmann::json s;
+    s["flapsim_version"] = version();
+    s["kind"] = "mav";
+    s["status"] = status;
+    if (!msg.empty()) s["message"] = msg;
+    s["case_file"] = mc.file;
+    s["overrides"] = mc.overrides;
+    s["case"] = mc.resolved.values;
+    s["case"]["name"] = mc.name;
+    s["units"] = mc.resolved.units;
+    s["wall_time[s]"] = elapsed();
+    if (results != nullptr) s["results"] = *results;
+    write_summary(dir, s);
+  };
+  prepare_run_directory(dir, mc.file);
+  summary("running", "", nullptr);
+  std::map<std::string, double> r;
+  double max_pitch = 0, work = 0, prev_power = 0, prev_t = 0, vert_impulse = 0;
+  FlightSample last;
+  bool first = true;
+  {
+    CsvRecorder csv(dir + "/timeseries.csv", flight_columns());
+    std::vector<double> row;
+    try {
+      simulate_flight(
+          mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
+          [&](const FlightSample& s) {
+            flight_values(s, row);
+            csv.write(row);
+            max_pitch = std::max(max_pitch, std::abs(s.q[kThetaB]));
+            const double power = s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2];
+            const double fz = s.loads.loads.f_wing_0[0].x() + s.loads.loads.f_wing_0[1].x();
+            if (!first) {
+              work += 0.5 * (s.t - prev_t) * (power + prev_power);
+              vert_impulse += 0.5 * (s.t - prev_t) * (fz + (last.loads.loads.f_wing_0[0].x() +
+                                                            last.loads.loads.f_wing_0[1].x()));
+            }
+            first = false;
+            prev_power = power;
+            prev_t = s.t;
+            last = s;
+          },
+          progress);
+    } catch (const Error& e) {
+      csv.flush();
+      summary("failed", e.what(), nullptr);
+      throw;
+    }
+  }
+  r["final_x_b[m]"] = last.q[kXb];
+  r["final_y_b[m]"] = last.q[kYb];
+  r["final_z_b[m]"] = last.q[kZb];
+  r["final_pitch_b[rad]"] = last.q[kThetaB];
+  r["max_abs_pitch_b[rad]"] = max_pitch;
+  r["mean_drive_power[W]"] = work / mc.t_end;
+  r["mean_wing_vertical_force[N]"] = vert_impulse / mc.t_end;
+  const double weight = (mc.model.vehicle.body.mass + mc.model.vehicle.wings[0].mass +
+                         mc.model.vehicle.wings[1].mass) * mc.model.vehicle.gravity;
+  r["mean_wing_vertical_force_over_weight"] = vert_impulse / mc.t_end / weight;
+  summary("ok", "", &r);
+  return r;
+}
+
+}  // namespace flapsim::io

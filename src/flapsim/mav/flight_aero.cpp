@@ -1,0 +1,115 @@
+#include "flapsim/mav/flight_aero.hpp"
+
+#include <cmath>
+
+#include "flapsim/core/constants.hpp"
+
+namespace flapsim::mav {
+
+using constants::pi;
+
+namespace {
+
+// Wing i: QS loads from the vehicle motion, and its added-mass matrix.
+void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,
+                int i, FlightLoads& out) {
+  const WingParams& w = m.wings[i];
+  const double sigma = i == 0 ? -1.0 : 1.0;  // wing 1 is the left wing (spec §0.3)
+  const Mat3 W = k.R_w[i] * k.R_b;           // F0 -> F_i
+  // Root velocity and its q̈ = 0 acceleration (3.47c), (3.48), in F_i, with the corrections (3.49).
+  const Vec3 v_root_0 = k.Jv_root[i] * qd;
+  const Vec3& wb = k.omega_b;
+  const Vec3 a0_root_0 =
+      k.R_b.transpose() * (k.alpha0_b.cross(w.root_b) + wb.cross(wb.cross(w.root_b)));
+  aero::WingMotion mo;
+  mo.omega_w = k.omega_w[i];
+  mo.omega_dot_w = k.alpha0_w[i];
+  mo.v_root_w = a.alpha_v * (W * v_root_0);
+  mo.a_root_w = a.alpha_a * (W * a0_root_0);
+  mo.damping_rate = qd[pitch_index(i)];  // (2.13c) keeps the relative pitch rate (§2.11)
+  aero::QsLoads L = sigma > 0 ? aero::qs_loads_elementwise(a.wing_elements[i], a.wing_qs, mo)
+                              : aero::mirrored(aero::qs_loads_elementwise(
+                                    a.wing_elements[i], a.wing_qs, aero::mirrored(mo)));
+  out.wing_qs[i] = L;
+  out.loads.f_wing_0[i] = W.transpose() * Vec3(0, 0, L.force_total());
+  out.loads.tau_wing_i[i] = L.moment_total();
+
+  // Added mass (3.54): a strip's normal velocity is (A + σ r B + x_d C) q̇ with A the root part,
+  // B = row x and C = row y of J_ω (the q̈ part of (2.18) generalised); its force acts with the
+  // QS moment arms (C_nc σ r, x_d), so M_a = k Σ c² dr (A + C_nc σ r B + x_d C)ᵀ(α_a A + σ r B + x_d C).
+  using Row = Eigen::Matrix<double, 1, 10>;
+  const Row A = (W * k.Jv_root[i]).row(2);
+  const Row B = sigma * k.Jw_w[i].row(0);
+  const Row C = k.Jw_w[i].row(1);
+  const auto& s = a.wing_elements[i].sums;
+  const double kk = a.wing_qs.coefficients.C_add * 0.25 * pi * a.wing_qs.density;
+  const double cn = a.wing_qs.coefficients.C_nc;
+  const Row Aa = a.alpha_a * A, Bn = cn * B;
+  out.added_mass += kk * (s.c2 * A.transpose() * Aa + s.r_c2 * (A.transpose() * B + Bn.transpose() * Aa) +
+                          s.xd_c2 * (A.transpose() * C + C.transpose() * Aa) +
+                          s.r2_c2 * Bn.transpose() * B + s.r_xd_c2 * (Bn.transpose() * C + C.transpose() * B) +
+                          s.xd2_c2 * C.transpose() * C);
+}
+
+// Induced air velocity along z_b at body station l (3.51), (3.52), and its time rate.
+std::pair<double, double> induced_air(const MavModel& m, const BodyAero& b, const FlapCommand& flap,
+                                      double t, double l) {
+  const auto& ind = *b.induced;
+  const double dt_phi = flap.frequency > 0 ? ind.phase_lag / (2 * pi * flap.frequency) : 0.0;
+  const control::AngleSample ph = flap.profile->evaluate(t - dt_phi);
+  const double c = std::cos(ph.value), s = std::sin(ph.value);
+  const double vc = ph.rate * ind.r_c * std::cos(ind.theta_c) * c;
+  const double vc_dot = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * std::cos(ind.theta_c);
+  double v = 0, vd = 0;
+  for (int i = 0; i < 2; ++i) {
+    const double l_r = std::abs(l - m.wings[i].root_b.x());
+    const double decay = 1 - ind.c_loc * l_r / b.length;  // not clipped (spec: ambiguous)
+    v += vc * decay;
+    vd += vc_dot * decay;
+  }
+  return {v, vd};
+}
+
+void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,
+                const FlapCommand& flap, double t, FlightLoads& out) {
+  const BodyAero& b = a.body;
+  const double rho = a.density;
+  const Vec3 v_b = k.R_b * qd.segment<3>(kXb);  // body velocity in F_b
+  const Vec3& w = k.omega_b;
+  const double dl = b.length / b.elements;
+  using Row = Eigen::Matrix<double, 1, 10>;
+  const Row vrow = (k.R_b * k.Jv_b).row(2);  // z_b velocity of the CoM per q̇
+  const Row wrow = k.Jw_b.row(1);            // ω_y per q̇
+  double F = 0, tau_y = 0;
+  for (int e = 0; e < b.elements; ++e) {
+    const double l = -(b.length - b.head_to_com) + (e + 0.5) * dl;
+    double v_air = 0, a_air = 0;
+    if (b.induced && flap.profile != nullptr) std::tie(v_air, a_air) = induced_air(m, b, flap, t, l);
+    // (3.50b,c): normal velocity relative to the air; acceleration at q̈ = 0.
+    const double v_n = v_b.z() - w.y() * l - v_air;
+    const double a0_n = w.z() * w.x() * l - k.alpha0_b.y() * l - a_air;
+    const double dF = -(0.5 * rho * b.C_d * std::abs(v_n) * v_n * b.diameter +
+                        0.25 * pi * rho * b.C_a * a0_n * b.diameter * b.diameter) * dl;  // (3.50a)
+    F += dF;
+    tau_y += -l * dF;  // l_e × [0, 0, dF]
+    const Row J = vrow - l * wrow;
+    out.added_mass += (0.25 * pi * rho * b.C_a * b.diameter * b.diameter * dl) * J.transpose() * J;
+  }
+  out.body_normal_force = F;
+  out.loads.f_body_0 += k.R_b.transpose() * Vec3(0, 0, F);
+  out.loads.tau_body_b += Vec3(0, tau_y, 0);
+}
+
+}  // namespace
+
+FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,
+                         const Vec10& qd, const FlapCommand& flap, double t) {
+  FlightLoads out;
+  if (a.wings_enabled)
+    for (int i = 0; i < 2; ++i) wing_loads(m, a, k, qd, i, out);
+  if (a.body.enabled) body_loads(m, a, k, qd, flap, t, out);
+  if (a.buoyancy) out.loads.f_body_0 += Vec3(a.density * a.displaced_volume * m.gravity, 0, 0);  // (3.53)
+  return out;
+}
+
+}  // namespace flapsim::mav
