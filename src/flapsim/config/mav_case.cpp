@@ -49,10 +49,7 @@ void parse_wing_aero(const Node& n, const std::string& base_dir, mav::FlightAero
 void parse_body_aero(const Node& n, const mav::MavModel& v, mav::BodyAero& b) {
   const std::string model = n.choice_or("model", {"morison", "none"}, "morison");
   b.enabled = model == "morison";
-  if (!b.enabled) {
-    n.finish();
-    return;
-  }
+  if (!b.enabled) return;  // model: none switches the body loads off; its other keys stay unread
   b.diameter = n.quantity("diameter", kLength, Bounds::positive());  // d_e, Tables 3.1/3.3
   b.length = n.quantity_or("length", kLength, v.body.length, Bounds::positive());
   b.head_to_com = n.quantity_or("head_to_com", kLength, v.body.head_to_com, Bounds::non_negative());
@@ -128,8 +125,10 @@ MavCase load_mav_case(const std::string& file,
       if (!(a.displaced_volume > 0)) bu->fail("volume", "give the displaced volume (no body diameter)");
       bu->finish();
     }
+    an.finish();
   }
-  an.finish();
+  // With model: none the wing, body and buoyancy keys are left unread on purpose (so that
+  // --set aero.model=none works on any case).
 
   if (auto lim = root.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23)
     fm.bending.kind = wing::HingeLimit::Kind::kStiffness;

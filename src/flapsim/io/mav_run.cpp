@@ -47,7 +47,7 @@ void flight_values(const FlightSample& s, std::vector<double>& v) {
   v.push_back(s.kinetic + s.potential);
   v.push_back(s.kinetic);
   v.push_back(s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2]);
-  const ExternalLoads& L = s.loads.loads;
+  const ExternalLoads& L = s.total;
   for (const Vec3* f : {&L.f_wing_0[0], &L.f_wing_0[1], &L.f_body_0})
     for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
   for (const Vec3* f : {&L.tau_wing_i[0], &L.tau_wing_i[1], &L.tau_body_b})
@@ -93,11 +93,11 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
             csv.write(row);
             max_pitch = std::max(max_pitch, std::abs(s.q[kThetaB]));
             const double power = s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2];
-            const double fz = s.loads.loads.f_wing_0[0].x() + s.loads.loads.f_wing_0[1].x();
+            const double fz = s.total.f_wing_0[0].x() + s.total.f_wing_0[1].x();
             if (!first) {
               work += 0.5 * (s.t - prev_t) * (power + prev_power);
-              vert_impulse += 0.5 * (s.t - prev_t) * (fz + (last.loads.loads.f_wing_0[0].x() +
-                                                            last.loads.loads.f_wing_0[1].x()));
+              vert_impulse += 0.5 * (s.t - prev_t) *
+                              (fz + last.total.f_wing_0[0].x() + last.total.f_wing_0[1].x());
             }
             first = false;
             prev_power = power;

@@ -87,6 +87,7 @@ void simulate_flight(const FlightModel& model, const Vec10& q0, const Vec10& qd0
     const PrescribedFlapAccel acc = dyn.accelerations(t, y, s.loads);
     s.qdd = acc.qdd;
     s.drive_torque = acc.drive_torque;
+    s.total = s.loads.total(s.qdd);
     const Kinematics k = kinematics(model.vehicle, s.q, s.qd);
     s.kinetic = kinetic_energy(model.vehicle, k, s.qd);
     s.potential = potential_energy(model.vehicle, k, s.q);

@@ -71,7 +71,8 @@ struct FlightSample {
   Vec10 q, qd, qdd;
   std::array<double, 2> drive_torque{};
   double kinetic = 0, potential = 0;
-  FlightLoads loads;
+  FlightLoads loads;    ///< as used by the equations (q̈ part in the added-mass matrix)
+  ExternalLoads total;  ///< the loads with their q̈ part, for output
 };
 
 /// Integrates a flight from (q0, q̇0) (flap entries are overwritten by the profile) and streams

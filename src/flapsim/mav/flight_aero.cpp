@@ -45,6 +45,11 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   const double kk = a.wing_qs.coefficients.C_add * 0.25 * pi * a.wing_qs.density;
   const double cn = a.wing_qs.coefficients.C_nc;
   const Row Aa = a.alpha_a * A, Bn = cn * B;
+  // The same q̈ part as loads: normal force -k Σ c² dr (α_a A + σ r B + x_d C) q̈ and its moments.
+  const Row f_row = -kk * (s.c2 * Aa + s.r_c2 * B + s.xd_c2 * C);
+  out.wing_force_qdd[i] = W.transpose().col(2) * f_row;
+  out.wing_moment_qdd[i].row(0) = -kk * cn * sigma * (s.r_c2 * Aa + s.r2_c2 * B + s.r_xd_c2 * C);
+  out.wing_moment_qdd[i].row(1) = -kk * (s.xd_c2 * Aa + s.r_xd_c2 * B + s.xd2_c2 * C);
   out.added_mass += kk * (s.c2 * A.transpose() * Aa + s.r_c2 * (A.transpose() * B + Bn.transpose() * Aa) +
                           s.xd_c2 * (A.transpose() * C + C.transpose() * Aa) +
                           s.r2_c2 * Bn.transpose() * B + s.r_xd_c2 * (Bn.transpose() * C + C.transpose() * B) +
@@ -93,7 +98,10 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
     F += dF;
     tau_y += -l * dF;  // l_e × [0, 0, dF]
     const Row J = vrow - l * wrow;
-    out.added_mass += (0.25 * pi * rho * b.C_a * b.diameter * b.diameter * dl) * J.transpose() * J;
+    const double ka = 0.25 * pi * rho * b.C_a * b.diameter * b.diameter * dl;
+    out.added_mass += ka * J.transpose() * J;
+    out.body_force_qdd -= ka * k.R_b.transpose().col(2) * J;
+    out.body_moment_qdd.row(1) += ka * l * J;  // -l × (-ka J q̈)
   }
   out.body_normal_force = F;
   out.loads.f_body_0 += k.R_b.transpose() * Vec3(0, 0, F);
@@ -101,6 +109,17 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
 }
 
 }  // namespace
+
+ExternalLoads FlightLoads::total(const Vec10& qdd) const {
+  ExternalLoads L = loads;
+  for (int i = 0; i < 2; ++i) {
+    L.f_wing_0[i] += wing_force_qdd[i] * qdd;
+    L.tau_wing_i[i] += wing_moment_qdd[i] * qdd;
+  }
+  L.f_body_0 += body_force_qdd * qdd;
+  L.tau_body_b += body_moment_qdd * qdd;
+  return L;
+}
 
 FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,
                          const Vec10& qd, const FlapCommand& flap, double t) {

@@ -60,6 +60,14 @@ struct FlightLoads {
   Mat10 added_mass = Mat10::Zero();      ///< M_a: generalized added-mass force = -M_a q̈
   std::array<aero::QsLoads, 2> wing_qs;  ///< per-wing QS components (wing axes; q̈ = 0 part)
   double body_normal_force = 0;          ///< Σ dF_b along z_b (drag and q̈ = 0 added mass)
+  /// The q̈ part of each load for reporting: wing force (F0), wing moment (F_i) and body force
+  /// (F0) and moment (F_b) are these rows times q̈ (they are already inside added_mass).
+  using Rows = Eigen::Matrix<double, 3, 10>;
+  std::array<Rows, 2> wing_force_qdd{Rows::Zero(), Rows::Zero()};
+  std::array<Rows, 2> wing_moment_qdd{Rows::Zero(), Rows::Zero()};
+  Rows body_force_qdd = Rows::Zero(), body_moment_qdd = Rows::Zero();
+  /// Loads with the q̈ part included, for output.
+  ExternalLoads total(const Vec10& qdd) const;
 };
 
 FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,

@@ -1,0 +1,131 @@
+// Vehicle free flight with QS loads: the single-wing tier as a limit, added-mass coupling under
+// water, and the shipped vehicle cases.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "flapsim/config/mav_case.hpp"
+#include "flapsim/config/wing_case.hpp"
+#include "flapsim/core/constants.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/mav/flight.hpp"
+#include "flapsim/wing/simulate.hpp"
+
+namespace flapsim::mav {
+namespace {
+
+constexpr double pi = constants::pi;
+const std::string kCases = std::string(FLAPSIM_SOURCE_DIR) + "/cases/";
+
+// The vehicle of the underwater case with its body made 1e9 times heavier and without gravity:
+// the wings then flap about a fixed root, which is the single-wing problem of Chapter 2.
+TEST(Flight, HeavyBodyLimitReproducesTheSingleWingTier) {
+  config::MavCase mc = config::load_mav_case(
+      kCases + "mav/mav2_underwater_test1.yaml",
+      {{"kinematics.flap.bias", "0"}, {"kinematics.flap.drift_rate", "0"},
+       {"kinematics.flap.amplitude", "0.4436 rad"}, {"gravity", "0"}, {"time.end", "0.2 s"},
+       {"aero.body.model", "none"}, {"aero.wing.alpha_v", "1"}, {"aero.wing.alpha_a", "1"},
+       {"aero.wing.elements", "50"}, {"aero.buoyancy.volume", "1 mm^3"}});
+  mc.model.aero.buoyancy = false;
+  mc.model.bending.kind = wing::HingeLimit::Kind::kNone;
+  mc.model.vehicle.body.mass *= 1e9;
+  mc.model.vehicle.body.inertia *= 1e9;
+  std::vector<double> theta_mav;
+  double mirror = 0;  // the left wing is evaluated through the mirror: θ_1 must equal θ_2
+  simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps, [&](const FlightSample& s) {
+    theta_mav.push_back(s.q[kTheta2]);
+    mirror = std::max(mirror, std::abs(s.q[kTheta1] - s.q[kTheta2]));
+  });
+  EXPECT_LT(mirror, 1e-9);
+
+  // The same right wing in the single-wing tier: inertia moved to the root (parallel axis).
+  const WingParams& w = mc.model.vehicle.wings[1];
+  const double xc = w.com_i.x(), yc = w.com_i.y();
+  wing::WingModel single;
+  single.planform = aero::Planform::analytic(aero::Planform::Shape::kBio, 15.4e-3, 5.7e-3, 0.64e-3, 1.23);
+  single.elements = aero::make_blade_elements(single.planform, 50);
+  single.qs = mc.model.aero.wing_qs;
+  single.inertia = {w.inertia(0, 0) + w.mass * yc * yc, w.inertia(1, 1) + w.mass * xc * xc,
+                    w.inertia(2, 2) + w.mass * (xc * xc + yc * yc),
+                    w.inertia(0, 1) - w.mass * xc * yc, {}, 0, 0};
+  single.hinge.stiffness = w.hinge_stiffness;
+  single.flap = mc.model.flap;
+  wing::RunSettings rs;
+  rs.t_end = mc.t_end;
+  rs.steps = mc.steps;
+  std::vector<double> theta_wing;
+  wing::simulate(single, rs, [&](const wing::WingSample& s) { theta_wing.push_back(s.theta.value); });
+  ASSERT_EQ(theta_wing.size(), theta_mav.size());
+  double worst = 0, amp = 0;
+  for (std::size_t n = 0; n < theta_wing.size(); ++n) {
+    worst = std::max(worst, std::abs(theta_wing[n] - theta_mav[n]));
+    amp = std::max(amp, std::abs(theta_wing[n]));
+  }
+  EXPECT_GT(amp, 0.3);
+  EXPECT_LT(worst, 1e-6 * amp);
+}
+
+TEST(Flight, UnderWaterLaggedAddedMassDivergesAndStrongCouplingDoesNot) {
+  const std::string file = kCases + "mav/mav2_underwater_test1.yaml";
+  const config::MavCase strong = config::load_mav_case(file, {{"time.end", "0.3 s"}});
+  const config::MavCase lagged =
+      config::load_mav_case(file, {{"time.end", "0.3 s"}, {"aero.added_mass", "lagged"}});
+  EXPECT_THROW(simulate_flight(lagged.model, lagged.q0, lagged.qd0, lagged.t_end, lagged.steps, {}),
+               SimulationError);
+  double max_speed = 0;
+  simulate_flight(strong.model, strong.q0, strong.qd0, strong.t_end, strong.steps,
+                  [&](const FlightSample& s) { max_speed = std::max(max_speed, s.qd.head<3>().norm()); });
+  EXPECT_LT(max_speed, 0.5);  // m/s: a 70 mg vehicle in water moves slowly
+  EXPECT_GT(max_speed, 1e-3);
+}
+
+TEST(Flight, EveryShippedVehicleCaseLoadsAndRunsBriefly) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kCases + "mav")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const config::MavCase full = config::load_mav_case(e.path().string());
+    const double two_cycles = 2.0 / full.model.flap.frequency();
+    const config::MavCase mc =
+        config::load_mav_case(e.path().string(), {{"time.end", std::to_string(two_cycles)}});
+    int samples = 0;
+    simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps, [&](const FlightSample& s) {
+      EXPECT_TRUE(s.q.allFinite());
+      ++samples;
+    });
+    EXPECT_GT(samples, 10);
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
+
+}  // namespace
+}  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+TEST(Flight, AddedMassMatrixIsTheGeneralizedForceOfTheReportedAddedMassLoads) {
+  const config::MavCase mc = config::load_mav_case(kCases + "mav/mav2_underwater_test1.yaml");
+  Vec10 q, qd, qdd;
+  q << 0.01, 0.002, -0.003, 0.1, 0.4, -0.2, -0.3, 0.5, 0.25, 0.45;
+  qd << 0.05, 0.01, -0.02, 1, -2, 0.5, 30, -80, -30, -70;
+  qdd << 2, -1, 3, 50, -30, 20, 4000, 9000, -4000, 7000;
+  const Kinematics k = kinematics(mc.model.vehicle, q, qd);
+  const FlightLoads L = flight_loads(mc.model.vehicle, mc.model.aero, k, qd, {&mc.model.flap, 13}, 0.1);
+  const Vec10 p = generalized_forces(k, L.total(qdd)) - generalized_forces(k, L.loads);
+  const Vec10 expected = -L.added_mass * qdd;
+  EXPECT_LT((p - expected).norm(), 1e-12 * expected.norm());
+  // With α_a = 1 and C_nc = 1 the added mass is a symmetric positive semi-definite matrix.
+  FlightAero a = mc.model.aero;
+  a.alpha_a = 1;
+  a.wing_qs.coefficients.C_nc = 1;
+  const Mat10 Ma = flight_loads(mc.model.vehicle, a, k, qd, {&mc.model.flap, 13}, 0.1).added_mass;
+  EXPECT_LT((Ma - Ma.transpose()).norm(), 1e-12 * Ma.norm());
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat10>(Ma).eigenvalues().minCoeff(), -1e-12 * Ma.norm());
+}
+
+}  // namespace
+}  // namespace flapsim::mav
