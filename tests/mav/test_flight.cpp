@@ -129,3 +129,76 @@ TEST(Flight, AddedMassMatrixIsTheGeneralizedForceOfTheReportedAddedMassLoads) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+// MAV II without aerodynamics, at rest with the wings at full flapping speed: it tumbles nose
+// down through pitch -π/2 at t ≈ 0.036 s (spec/dynamics.md §4, from an independent reference).
+std::vector<FlightSample> tumble(Attitude attitude, double t_end) {
+  FlightModel fm;
+  fm.vehicle = mav_preset("MAV_II");
+  fm.aero.wings_enabled = false;
+  fm.flap = control::Profile(control::Sinusoid{pi / 3, 100, 0, 0});
+  fm.attitude = attitude;
+  integrate::StepSettings st;
+  st.dt = 1e-6;
+  st.output_dt = 1e-4;
+  std::vector<FlightSample> out;
+  simulate_flight(fm, Vec10::Zero(), Vec10::Zero(), t_end, st,
+                  [&](const FlightSample& s) { out.push_back(s); });
+  return out;
+}
+
+Mat3 attitude_of(const FlightSample& s) {
+  return euler_chart(s.q.segment<3>(kPhiB), Vec3::Zero()).R_b;
+}
+
+TEST(Attitude, DualEulerAndQuaternionAgreeThroughPitchMinusHalfPi) {
+  const auto dual = tumble(Attitude::kDualEuler, 0.05);
+  const auto quat = tumble(Attitude::kQuaternion, 0.05);
+  ASSERT_EQ(dual.size(), quat.size());
+  double worst_R = 0, worst_x = 0, min_pitch = 0, t_cross = -1;
+  for (std::size_t n = 0; n < dual.size(); ++n) {
+    worst_R = std::max(worst_R, (attitude_of(dual[n]) - attitude_of(quat[n])).norm());
+    worst_x = std::max(worst_x, (dual[n].q.head<3>() - quat[n].q.head<3>()).norm());
+    // The body axis x_b tilts past horizontal: x0 component of x_b = cos θ_b cos ψ_b turns < 0.
+    const double up = attitude_of(quat[n]).row(0).x();
+    if (t_cross < 0 && up < 0) t_cross = quat[n].t;
+    min_pitch = std::min(min_pitch, quat[n].q[kThetaB]);
+  }
+  EXPECT_LT(worst_R, 1e-8);
+  EXPECT_LT(worst_x, 1e-8);
+  EXPECT_NEAR(t_cross, 0.036, 0.002);
+  EXPECT_LT(min_pitch, -1.5);
+}
+
+TEST(Attitude, SingleEulerSetAgreesAwayFromTheSingularity) {
+  const auto euler = tumble(Attitude::kEuler, 0.02);
+  const auto quat = tumble(Attitude::kQuaternion, 0.02);
+  double worst = 0;
+  for (std::size_t n = 0; n < euler.size(); ++n)
+    if (std::abs(quat[n].q[kThetaB]) < 1.2) worst = std::max(worst, (attitude_of(euler[n]) - attitude_of(quat[n])).norm());
+  EXPECT_LT(worst, 1e-8);
+}
+
+TEST(Attitude, DualEulerSwitchReproducesEquations331To334) {
+  // Angles of the second set from the first by the dissertation's relations (spec §2.8) equal
+  // those read off the rotation matrix, R(Θ') = R_b R_y(π/2)ᵀ.
+  for (const Vec3& Th : {Vec3(0.3, 1.1, -0.4), Vec3(-1.2, -0.9, 0.7), Vec3(2.0, 0.2, 1.4)}) {
+    const double ph = Th[0], th = Th[1], ps = Th[2];
+    const double th_p = std::asin(-std::cos(th) * std::cos(ps));                       // (3.31)
+    const double ps_p = std::atan2(std::cos(th) * std::sin(ps) / std::cos(th_p),
+                                   std::sin(th) / std::cos(th_p));
+    const double dphi = std::atan2(-std::sin(ps) / std::cos(th_p), std::cos(ps) * std::cos(ps_p));  // (3.34)
+    const double ph_p = ph + dphi;                                                      // (3.32)
+    const Mat3 R_b = euler_chart(Th, Vec3::Zero()).R_b;
+    const Vec3 from_matrix = euler_angles(R_b * rot_y(pi / 2).transpose());
+    EXPECT_NEAR(std::remainder(from_matrix[0] - ph_p, 2 * pi), 0.0, 1e-12);
+    EXPECT_NEAR(from_matrix[1], th_p, 1e-12);
+    EXPECT_NEAR(std::remainder(from_matrix[2] - ps_p, 2 * pi), 0.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace flapsim::mav

@@ -53,7 +53,7 @@ TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
     // flapsim's q̇ maps to MuJoCo's as ν = G q̇, so M = Gᵀ M_mj G and h = Gᵀ (M_mj Ġ q̇ + bias_mj).
     const Mat10 G = testing::MujocoMav::velocity_map(q);
     Vec10 Gdot_qd = Vec10::Zero();
-    Gdot_qd.segment<3>(kPhiB) = k.T_b_dot * qd.segment<3>(kPhiB);
+    Gdot_qd.segment<3>(kPhiB) = k.alpha0_b;  // Ṫ_b Θ̇_b
     const Mat10 M_ref = G.transpose() * mj.mass_matrix_native() * G;
     const Vec10 h_ref = G.transpose() * (mj.mass_matrix_native() * Gdot_qd + mj.bias_native());
     const Vec10 w = M_ref.diagonal().cwiseSqrt().cwiseInverse();

@@ -97,6 +97,10 @@ MavCase load_mav_case(const std::string& file,
   }
   veh.finish();
   fm.vehicle.gravity = root.quantity_or("gravity", kAccel, constants::g, Bounds::non_negative());
+  const std::string att = root.choice_or("attitude", {"dual-euler", "euler", "quaternion"}, "dual-euler");
+  fm.attitude = att == "euler"        ? mav::Attitude::kEuler
+                : att == "dual-euler" ? mav::Attitude::kDualEuler
+                                      : mav::Attitude::kQuaternion;
 
   const Node fluid = root.has("fluid") ? root.child("fluid")
                                        : Node(YAML::Node(YAML::NodeType::Map), source, "fluid",
@@ -180,8 +184,9 @@ MavCase load_mav_case(const std::string& file,
     const double ratio = mc.steps.output_dt / mc.steps.dt;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1 - 1e-9)
       time.fail("output_dt", fmt::format("must be a whole multiple of dt ({:g} s)", mc.steps.dt));
-  } else if (fm.coupling == mav::AddedMassCoupling::kLagged) {
-    time.fail("integrator", "aero.added_mass: lagged needs a fixed-step integrator");
+  } else if (fm.coupling == mav::AddedMassCoupling::kLagged || fm.attitude != mav::Attitude::kEuler) {
+    time.fail("integrator", "the adaptive scheme cannot switch Euler sets, renormalise the "
+                            "quaternion or lag the added mass; use rk4 (or attitude: euler)");
   }
   time.finish();
   root.finish();

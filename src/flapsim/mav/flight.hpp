@@ -22,6 +22,13 @@ enum class AddedMassCoupling {
   kLagged,  ///< explicit: -M_a q̈ of the previous step as a load (diverges under water)
 };
 
+/// Body-attitude formulation (spec §2.8).
+enum class Attitude {
+  kEuler,       ///< z-y-x Euler angles (3.11): singular at pitch ±π/2
+  kDualEuler,   ///< two Euler sets with switching (3.28)-(3.34)
+  kQuaternion,  ///< unit quaternion with the constraint-force treatment of |u| = 1 (3.36), (3.37)
+};
+
 /// Everything that defines a flight; immutable.
 struct FlightModel {
   MavModel vehicle;
@@ -30,15 +37,25 @@ struct FlightModel {
   control::Profile flap{control::Sinusoid{}};
   wing::HingeLimit bending;  ///< extra bending torque (3.59) on both pitch rows (kStiffness or kNone)
   AddedMassCoupling coupling = AddedMassCoupling::kStrong;
+  Attitude attitude = Attitude::kDualEuler;
 };
 
-/// Full coordinates and rates from the reduced state and the prescribed flaps at t.
+/// z-y-x Euler angles [φ_b, θ_b, ψ_b] of a rotation R = R_x(φ) R_y(θ) R_z(ψ) (A.1a), θ in
+/// [-π/2, π/2].
+Vec3 euler_angles(const Mat3& R);
+/// Euler-angle rates from the body angular velocity, Θ̇ = T_b⁻¹ ω_b (|cos θ_b| floored at 1e-9).
+Vec3 euler_rates(const Vec3& Theta, const Vec3& omega_b);
+
+/// Full coordinates and rates from the reduced state and the prescribed flaps at t; q[3..5] and
+/// q̇[3..5] hold the parameters and rates of `chart`.
 struct FullState {
   Vec10 q, qd;
   std::array<double, 2> phi_ddot{};
+  BodyChart chart;
 };
 
-/// The reduced-model ODE as a split system (integrate/schemes.hpp): state [q_r, q̇_r].
+/// The reduced-model ODE as a split system (integrate/schemes.hpp): state [q_r, q̇_r], with the
+/// body attitude in Euler angles (one set, or the dual sets switching where |cos θ_b| < 1/√2).
 class FlightDynamics {
  public:
   using State = std::array<double, 16>;
@@ -49,27 +66,66 @@ class FlightDynamics {
   FullState full_state(double t, const State& y) const;
   Load load(double t, const State& y) const;
   State derivative(double t, const State& y, const Load& load) const;
-  /// Lagged coupling: keeps the accelerations of the step just taken.
+  /// derivative(t, y, load(t, y)) with one evaluation of the kinematics.
+  State rhs(double t, const State& y) const;
+  /// Switches between the dual Euler sets (converting the state), and for the lagged coupling
+  /// keeps the accelerations of the step just taken.
   void after_step(double t, State& y);
-  bool projects_after_step() const { return model_.coupling == AddedMassCoupling::kLagged; }
+  bool projects_after_step() const {
+    return model_.coupling == AddedMassCoupling::kLagged || model_.attitude == Attitude::kDualEuler;
+  }
+  /// True while the primed (second) Euler set is in use.
+  bool primed() const { return primed_; }
 
   /// Accelerations and drive torques at (t, y) for a load.
   PrescribedFlapAccel accelerations(double t, const State& y, const Load& load) const;
   const FlightModel& model() const { return model_; }
 
  private:
+  PrescribedFlapAccel accelerations(const FullState& s, const Kinematics& k, const Load& L) const;
+  State pack(const State& y, const Vec10& qdd) const;
+
   const FlightModel& model_;
   Vec10 qdd_lag_ = Vec10::Zero();
+  bool primed_ = false;
+};
+
+/// The same flight with a unit-quaternion body attitude (3.36), (3.37): state
+/// [r_b, u, θ_1, θ_2, ṙ_b, u̇, θ̇_1, θ̇_2]; the unit norm and the prescribed flaps are constraints
+/// with Lagrange multipliers (the flap multipliers are the drive torques).
+class QuaternionFlightDynamics {
+ public:
+  using State = std::array<double, 18>;
+  using Load = FlightLoads;
+
+  explicit QuaternionFlightDynamics(const FlightModel& model) : model_(model) {}
+  /// Quasi-velocity state (ω_b in place of the attitude rates) for the equations and loads.
+  FullState full_state(double t, const State& y) const;
+  Load load(double t, const State& y) const;
+  State derivative(double t, const State& y, const Load& load) const;
+  State rhs(double t, const State& y) const;
+  /// Renormalises u and removes the part of u̇ along u (the constraint and its rate).
+  void after_step(double t, State& y) const;
+  bool projects_after_step() const { return true; }
+  /// Accelerations (ν̇ = [r̈_b, ω̇_b, wing]) and drive torques.
+  PrescribedFlapAccel accelerations(const FullState& s, const Kinematics& k, const Load& L,
+                                    const State& y) const;
+  const FlightModel& model() const { return model_; }
+
+ private:
+  const FlightModel& model_;
 };
 
 /// Initial reduced state: body position, attitude and wing pitch (rates zero unless given).
 FlightDynamics::State initial_state(const Vec10& q0, const Vec10& qd0);
 
-/// One output sample of a flight.
+/// One output sample of a flight: q, q̇ with the body attitude as the first Euler set (whatever
+/// formulation integrated it); q̈ in the coordinates of the formulation.
 struct FlightSample {
   double t = 0;
   Vec10 q, qd, qdd;
   std::array<double, 2> drive_torque{};
+  Vec3 omega_b = Vec3::Zero();  ///< body angular velocity, F_b
   double kinetic = 0, potential = 0;
   FlightLoads loads;    ///< as used by the equations (q̈ part in the added-mass matrix)
   ExternalLoads total;  ///< the loads with their q̈ part, for output

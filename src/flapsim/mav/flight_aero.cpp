@@ -44,35 +44,20 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   const auto& s = a.wing_elements[i].sums;
   const double kk = a.wing_qs.coefficients.C_add * 0.25 * pi * a.wing_qs.density;
   const double cn = a.wing_qs.coefficients.C_nc;
-  const Row Aa = a.alpha_a * A, Bn = cn * B;
+  const Row Aa = a.alpha_a * A;
   // The same q̈ part as loads: normal force -k Σ c² dr (α_a A + σ r B + x_d C) q̈ and its moments.
   const Row f_row = -kk * (s.c2 * Aa + s.r_c2 * B + s.xd_c2 * C);
   out.wing_force_qdd[i] = W.transpose().col(2) * f_row;
   out.wing_moment_qdd[i].row(0) = -kk * cn * sigma * (s.r_c2 * Aa + s.r2_c2 * B + s.r_xd_c2 * C);
   out.wing_moment_qdd[i].row(1) = -kk * (s.xd_c2 * Aa + s.r_xd_c2 * B + s.xd2_c2 * C);
-  out.added_mass += kk * (s.c2 * A.transpose() * Aa + s.r_c2 * (A.transpose() * B + Bn.transpose() * Aa) +
-                          s.xd_c2 * (A.transpose() * C + C.transpose() * Aa) +
-                          s.r2_c2 * Bn.transpose() * B + s.r_xd_c2 * (Bn.transpose() * C + C.transpose() * B) +
-                          s.xd2_c2 * C.transpose() * C);
-}
-
-// Induced air velocity along z_b at body station l (3.51), (3.52), and its time rate.
-std::pair<double, double> induced_air(const MavModel& m, const BodyAero& b, const FlapCommand& flap,
-                                      double t, double l) {
-  const auto& ind = *b.induced;
-  const double dt_phi = flap.frequency > 0 ? ind.phase_lag / (2 * pi * flap.frequency) : 0.0;
-  const control::AngleSample ph = flap.profile->evaluate(t - dt_phi);
-  const double c = std::cos(ph.value), s = std::sin(ph.value);
-  const double vc = ph.rate * ind.r_c * std::cos(ind.theta_c) * c;
-  const double vc_dot = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * std::cos(ind.theta_c);
-  double v = 0, vd = 0;
-  for (int i = 0; i < 2; ++i) {
-    const double l_r = std::abs(l - m.wings[i].root_b.x());
-    const double decay = 1 - ind.c_loc * l_r / b.length;  // not clipped (spec: ambiguous)
-    v += vc * decay;
-    vd += vc_dot * decay;
-  }
-  return {v, vd};
+  // M_a = k Lᵀ S R with L = [A; C_nc B; C], R = [α_a A; B; C] and S the span sums.
+  Eigen::Matrix<double, 3, 10> Lm, Rm;
+  Lm << A, cn * B, C;
+  Rm << Aa, B, C;
+  Mat3 S;
+  S << s.c2, s.r_c2, s.xd_c2, s.r_c2, s.r2_c2, s.r_xd_c2, s.xd_c2, s.r_xd_c2, s.xd2_c2;
+  const Eigen::Matrix<double, 3, 10> SR = kk * S * Rm;
+  out.added_mass.noalias() += Lm.transpose().lazyProduct(SR);
 }
 
 void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,
@@ -85,27 +70,43 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   using Row = Eigen::Matrix<double, 1, 10>;
   const Row vrow = (k.R_b * k.Jv_b).row(2);  // z_b velocity of the CoM per q̇
   const Row wrow = k.Jw_b.row(1);            // ω_y per q̇
-  double F = 0, tau_y = 0;
+  // Induced flow (3.51): the critical-point velocity once, its decay per element (3.51b).
+  double vc = 0, vc_dot = 0;
+  if (b.induced && flap.profile != nullptr) {
+    const auto& ind = *b.induced;
+    const double dt_phi = flap.frequency > 0 ? ind.phase_lag / (2 * pi * flap.frequency) : 0.0;
+    const control::AngleSample ph = flap.profile->evaluate(t - dt_phi);
+    const double c = std::cos(ph.value), s = std::sin(ph.value), ct = std::cos(ind.theta_c);
+    vc = ph.rate * ind.r_c * ct * c;
+    vc_dot = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * ct;
+  }
+  double F = 0, tau_y = 0, s0 = 0, s1 = 0, s2 = 0;
   for (int e = 0; e < b.elements; ++e) {
     const double l = -(b.length - b.head_to_com) + (e + 0.5) * dl;
-    double v_air = 0, a_air = 0;
-    if (b.induced && flap.profile != nullptr) std::tie(v_air, a_air) = induced_air(m, b, flap, t, l);
-    // (3.50b,c): normal velocity relative to the air; acceleration at q̈ = 0.
-    const double v_n = v_b.z() - w.y() * l - v_air;
-    const double a0_n = w.z() * w.x() * l - k.alpha0_b.y() * l - a_air;
+    double decay = 0;
+    if (b.induced)
+      for (int i = 0; i < 2; ++i)  // not clipped when negative (spec: ambiguous)
+        decay += 1 - b.induced->c_loc * std::abs(l - m.wings[i].root_b.x()) / b.length;
+    // (3.50b,c): normal velocity relative to the air (3.52); acceleration at q̈ = 0.
+    const double v_n = v_b.z() - w.y() * l - vc * decay;
+    const double a0_n = w.z() * w.x() * l - k.alpha0_b.y() * l - vc_dot * decay;
     const double dF = -(0.5 * rho * b.C_d * std::abs(v_n) * v_n * b.diameter +
                         0.25 * pi * rho * b.C_a * a0_n * b.diameter * b.diameter) * dl;  // (3.50a)
     F += dF;
     tau_y += -l * dF;  // l_e × [0, 0, dF]
-    const Row J = vrow - l * wrow;
-    const double ka = 0.25 * pi * rho * b.C_a * b.diameter * b.diameter * dl;
-    out.added_mass += ka * J.transpose() * J;
-    out.body_force_qdd -= ka * k.R_b.transpose().col(2) * J;
-    out.body_moment_qdd.row(1) += ka * l * J;  // -l × (-ka J q̈)
+    s0 += dl;
+    s1 += l * dl;
+    s2 += l * l * dl;
   }
   out.body_normal_force = F;
   out.loads.f_body_0 += k.R_b.transpose() * Vec3(0, 0, F);
   out.loads.tau_body_b += Vec3(0, tau_y, 0);
+  // Added mass of the elements, Σ k_b J_eᵀ J_e with J_e = vrow - l wrow (3.54), by the sums of l.
+  const double ka = 0.25 * pi * rho * b.C_a * b.diameter * b.diameter;
+  const Row J0 = ka * (s0 * vrow - s1 * wrow), J1 = ka * (s1 * vrow - s2 * wrow);
+  out.added_mass.noalias() += vrow.transpose().lazyProduct(J0) - wrow.transpose().lazyProduct(J1);
+  out.body_force_qdd -= k.R_b.transpose().col(2) * J0;
+  out.body_moment_qdd.row(1) += J1;  // Σ l ka J_e
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "flapsim/core/constants.hpp"
+
 namespace flapsim::mav {
 
 Mat3 body_rate_map(double ph, double th) {
@@ -11,21 +13,42 @@ Mat3 body_rate_map(double ph, double th) {
   return T;
 }
 
+BodyChart euler_chart(const Vec3& Th, const Vec3& Thd) {
+  const double ph = Th[0], th = Th[1], ps = Th[2];
+  BodyChart c;
+  c.R_b = rot_x(ph) * rot_y(th) * rot_z(ps);  // Eq. (A.1a)
+  c.G = body_rate_map(ph, th);
+  const double cp = std::cos(ph), sp = std::sin(ph), ct = std::cos(th), st = std::sin(th);
+  Mat3 dT_dph, dT_dth;  // §2.3
+  dT_dph << 0, 0, 0, 0, -sp, ct * cp, 0, -cp, -ct * sp;
+  dT_dth << 0, 0, -ct, 0, 0, -st * sp, 0, 0, -st * cp;
+  c.G_dot_rate = (dT_dph * Thd[0] + dT_dth * Thd[1]) * Thd;
+  return c;
+}
+
+BodyChart dual_euler_chart(const Vec3& Thp, const Vec3& Thpd) {
+  BodyChart c = euler_chart(Thp, Thpd);  // T_b keeps its form in the primed set (spec §2.8)
+  c.R_b = c.R_b * rot_y(constants::pi / 2);  // R_b = R(Θ') R_0'0, R_0'0 = R_y(π/2)
+  return c;
+}
+
+BodyChart body_rate_chart(const Mat3& R_b) {
+  BodyChart c;
+  c.R_b = R_b;
+  return c;  // G = I, Ġ = 0
+}
+
 Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd) {
+  return kinematics(m, q, qd, euler_chart(q.segment<3>(kPhiB), qd.segment<3>(kPhiB)));
+}
+
+Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const BodyChart& chart) {
   Kinematics k;
-  const double ph = q[kPhiB], th = q[kThetaB], ps = q[kPsiB];
   const Vec3 Theta_b_dot = qd.segment<3>(kPhiB);
-  k.R_b = rot_x(ph) * rot_y(th) * rot_z(ps);  // Eq. (A.1a)
-  k.T_b = body_rate_map(ph, th);
-  {
-    const double cp = std::cos(ph), sp = std::sin(ph), ct = std::cos(th), st = std::sin(th);
-    Mat3 dT_dph, dT_dth;  // §2.3
-    dT_dph << 0, 0, 0, 0, -sp, ct * cp, 0, -cp, -ct * sp;
-    dT_dth << 0, 0, -ct, 0, 0, -st * sp, 0, 0, -st * cp;
-    k.T_b_dot = dT_dph * qd[kPhiB] + dT_dth * qd[kThetaB];
-  }
+  k.R_b = chart.R_b;
+  k.T_b = chart.G;
   k.omega_b = k.T_b * Theta_b_dot;
-  k.alpha0_b = k.T_b_dot * Theta_b_dot;
+  k.alpha0_b = chart.G_dot_rate;
   const Mat3 Rb_T = k.R_b.transpose();
   k.Jv_b.setZero();
   k.Jv_b.block<3, 3>(0, kXb) = Mat3::Identity();
@@ -68,11 +91,16 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd) {
 }
 
 Mat10 mass_matrix(const MavModel& m, const Kinematics& k) {
-  Mat10 M = m.body.mass * k.Jv_b.transpose() * k.Jv_b +
-            k.Jw_b.transpose() * m.body.inertia * k.Jw_b;
-  for (int i = 0; i < 2; ++i)
-    M += m.wings[i].mass * k.Jv_w[i].transpose() * k.Jv_w[i] +
-         k.Jw_w[i].transpose() * m.wings[i].inertia * k.Jw_w[i];
+  // lazyProduct: coefficient-wise products beat Eigen's GEMM path at these tiny fixed sizes.
+  Mat10 M = Mat10::Zero();
+  M.block<3, 3>(kXb, kXb) = m.body.mass * Mat3::Identity();
+  M.block<3, 3>(kPhiB, kPhiB) = k.T_b.transpose() * m.body.inertia * k.T_b;
+  for (int i = 0; i < 2; ++i) {
+    const Jac JvT = m.wings[i].mass * k.Jv_w[i];
+    const Jac JwJ = m.wings[i].inertia * k.Jw_w[i];
+    M.noalias() += JvT.transpose().lazyProduct(k.Jv_w[i]);
+    M.noalias() += k.Jw_w[i].transpose().lazyProduct(JwJ);
+  }
   return M;
 }
 

@@ -28,9 +28,27 @@ enum Coordinate { kXb = 0, kYb, kZb, kPhiB, kThetaB, kPsiB, kPhi1, kTheta1, kPhi
 constexpr int flap_index(int i) { return kPhi1 + 2 * i; }
 constexpr int pitch_index(int i) { return kTheta1 + 2 * i; }
 
+/// How the body attitude is parametrised: its rotation R_b (F0 -> F_b) and the map G from the
+/// attitude rates ρ̇ (the entries 4-6 of q̇) to the body angular velocity, ω_b = G ρ̇ (F_b), with
+/// Ġ ρ̇ (the angular acceleration at ρ̈ = 0).
+struct BodyChart {
+  Mat3 R_b = Mat3::Identity();
+  Mat3 G = Mat3::Identity();
+  Vec3 G_dot_rate = Vec3::Zero();
+};
+
+/// z-y-x Euler angles Θ_b = [φ_b, θ_b, ψ_b]: R_b = R_x R_y R_z (A.1a), G = T_b (3.11).
+BodyChart euler_chart(const Vec3& Theta, const Vec3& Theta_dot);
+/// The second Euler set of Eqs. (3.28)-(3.34), measured from F0' = F0 turned by +π/2 about y0:
+/// R_b = R_x(φ') R_y(θ') R_z(ψ') R_y(π/2), G = T_b(Θ'); regular where the first set is singular.
+BodyChart dual_euler_chart(const Vec3& Theta_p, const Vec3& Theta_p_dot);
+/// Body angular velocity itself as the attitude rates (G = I): the quasi-velocity form used by
+/// the quaternion formulation (3.36), with R_b from the quaternion.
+BodyChart body_rate_chart(const Mat3& R_b);
+
 /// Everything the equations need that follows from (q, q̇), computed once per evaluation.
 struct Kinematics {
-  Mat3 R_b, T_b, T_b_dot;               ///< body attitude (A.1a), rate map (3.11) and its rate
+  Mat3 R_b, T_b;                        ///< body attitude and its rate map G (T_b for Euler angles)
   std::array<Mat3, 2> R_w;              ///< wing attitude relative to the body (A.1b)
   std::array<Eigen::Matrix<double, 3, 2>, 2> T_w, T_w_dot;  ///< (3.15) and its rate
   Vec3 omega_b;                         ///< body angular velocity, F_b
@@ -42,7 +60,11 @@ struct Kinematics {
   std::array<Vec3, 2> alpha0_w, a0_w;   ///< wing angular (F_i) and CoM (F0) accelerations at q̈ = 0
 };
 
+/// Kinematics with z-y-x Euler angles in q[3..5].
 Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd);
+/// Kinematics for any body chart (q[3..5] and q̇[3..5] then hold that chart's parameters and
+/// rates; only the chart reads them).
+Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const BodyChart& chart);
 
 /// Rate map T_b of Eq. (3.11): ω_b (F_b) = T_b [φ̇_b, θ̇_b, ψ̇_b]; singular at θ_b = ±π/2.
 Mat3 body_rate_map(double phi_b, double theta_b);
