@@ -7,6 +7,7 @@ add_library(flapsim
   config/mav_case.cpp
   config/node.cpp
   config/wing_case.cpp
+  control/flap_controller.cpp
   control/profile.cpp
   core/units.cpp
   integrate/schemes.cpp

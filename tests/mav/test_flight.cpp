@@ -202,3 +202,52 @@ TEST(Attitude, DualEulerSwitchReproducesEquations331To334) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+TEST(Control, PitchControllerConfinesPitchAndReducesDriftComparedWithOpenLoop) {
+  // Sec. 3.8.1: P-only control of body pitch through the stroke bias.
+  double open_pitch = 0, open_drift = 0, closed_pitch = 0, closed_drift = 0;
+  const auto run = [](const std::string& file, double& pitch, double& drift) {
+    const config::MavCase mc = config::load_mav_case(kCases + "mav/" + file, {{"time.end", "0.15 s"}});
+    simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps, [&](const FlightSample& s) {
+      pitch = std::max(pitch, std::abs(s.q[kThetaB]));
+      drift = std::max(drift, std::abs(s.q[kZb]));
+    });
+  };
+  run("mav1_open_loop.yaml", open_pitch, open_drift);
+  run("mav1_pitch_control.yaml", closed_pitch, closed_drift);
+  EXPECT_LT(closed_pitch, 0.3 * open_pitch);
+  EXPECT_LT(closed_drift, 0.3 * open_drift);
+  EXPECT_GT(open_pitch, 0.5);
+}
+
+TEST(Control, CommandIsSmoothAcrossUpdatesAndFollowsThePidLaw) {
+  control::FlapControllerParams p;
+  p.amplitude = 1.0;
+  p.bias = 0.1;
+  p.frequency = 100;
+  p.sampling_period = 1e-3;
+  p.bias_gains[0].P << 0, 0, 0, 0, -5, 0;
+  p.amplitude_gains[1].D << 2, 0, 0, 0, 0, 0;
+  control::FlapController c(p);
+  control::Vec6 q = control::Vec6::Zero(), qd = control::Vec6::Zero();
+  q[4] = 0.02;
+  qd[0] = 0.3;
+  ASSERT_TRUE(c.update(0.0, q, qd));
+  EXPECT_FALSE(c.update(0.5e-3, q, qd));  // not yet due
+  EXPECT_NEAR(c.bias(0), 0.1 - 5 * 0.02, 1e-15);
+  EXPECT_NEAR(c.amplitude(1), 1.0 + 2 * 0.3, 1e-15);
+  EXPECT_NEAR(c.bias(1), 0.1, 1e-15);
+  // Rate and acceleration of the command equal finite differences (C² transition).
+  for (double t : {0.2e-3, 0.5e-3, 0.9e-3}) {
+    const double h = 1e-8;
+    const auto a = c.command(0, t), m = c.command(0, t - h), pl = c.command(0, t + h);
+    EXPECT_NEAR(a.rate, (pl.value - m.value) / (2 * h), 1e-5 * (1 + std::abs(a.rate)));
+    EXPECT_NEAR(a.accel, (pl.rate - m.rate) / (2 * h), 1e-4 * (1 + std::abs(a.accel)));
+  }
+}
+
+}  // namespace
+}  // namespace flapsim::mav

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <variant>
 
 #include "flapsim/aero/qs_coefficients.hpp"
 #include "flapsim/config/wing_case.hpp"
@@ -146,6 +147,43 @@ MavCase load_mav_case(const std::string& file,
   fm.flap = parse_profile(kin.child("flap"), base_dir);
   kin.finish();
 
+  if (auto c = root.optional_child("control")) {  // (3.44)-(3.46)
+    const auto* sin = std::get_if<control::Sinusoid>(&fm.flap.kind());
+    if (sin == nullptr || sin->drift_rate != 0 || sin->phase != 0)
+      c->fail("", "control needs kinematics.flap of type sinusoid (amplitude, frequency, bias; no "
+                  "phase or drift): the controller modulates its amplitude and bias");
+    control::FlapControllerParams p;
+    p.amplitude = sin->amplitude;
+    p.bias = sin->bias;
+    p.frequency = sin->frequency;
+    p.sampling_period = c->quantity("sampling_period", kTime, Bounds::positive());
+    const auto ref = c->quantity_list("reference", kOne);
+    if (!ref.empty() && ref.size() != 6)
+      c->fail("reference", "give the six body coordinates [x_b, y_b, z_b, yaw, pitch, roll] (SI)");
+    for (std::size_t a = 0; a < ref.size(); ++a) p.reference[static_cast<int>(a)] = ref[a];
+    const auto gains = [&](const std::string& key, std::array<control::PidGains, 2>& out) {
+      const auto g = c->optional_child(key);
+      if (!g) return;
+      for (int i = 0; i < 2; ++i) {
+        const auto w = g->optional_child(i == 0 ? "wing1" : "wing2");
+        if (!w) continue;
+        for (const char* term : {"P", "I", "D"}) {
+          const auto v = w->quantity_list(term, kOne);
+          if (v.empty()) continue;
+          if (v.size() != 6) w->fail(term, "a gain row has six entries (one per body coordinate)");
+          control::Row6& row = term[0] == 'P' ? out[i].P : term[0] == 'I' ? out[i].I : out[i].D;
+          for (int a = 0; a < 6; ++a) row[a] = v[static_cast<std::size_t>(a)];
+        }
+        w->finish();
+      }
+      g->finish();
+    };
+    gains("amplitude_gains", p.amplitude_gains);
+    gains("bias_gains", p.bias_gains);
+    c->finish();
+    fm.controller = p;
+  }
+
   if (auto init = root.optional_child("initial")) {
     using namespace mav;
     mc.q0.segment<3>(kXb) = vec3(*init, "position", kLength);
@@ -175,6 +213,8 @@ MavCase load_mav_case(const std::string& file,
   // Default: 1000 steps per cycle (the dissertation's 0.1 ms at 100 Hz is 100; QS runs afford more).
   mc.steps.dt = time.quantity_or("dt", kTime, f > 0 ? 1.0 / (1000 * f) : 1e-5, Bounds::positive());
   if (mc.steps.dt > mc.t_end) time.fail("dt", "time step is longer than the run");
+  if (fm.controller && fm.controller->sampling_period < mc.steps.dt)
+    time.fail("dt", "the controller's sampling period is shorter than the time step");
   const double out_default =
       f > 0 ? mc.steps.dt * std::max(1.0, std::round(1.0 / (100.0 * f) / mc.steps.dt)) : mc.steps.dt;
   mc.steps.output_dt = time.quantity_or("output_dt", kTime, out_default, Bounds::positive());

@@ -12,7 +12,7 @@ namespace flapsim::io {
 
 using namespace mav;
 
-std::vector<std::string> flight_columns() {
+std::vector<std::string> flight_columns(bool controlled) {
   std::vector<std::string> c = {"t[s]", "x_b[m]", "y_b[m]", "z_b[m]",
                                 // spec §2.1: roll ψ_b about z0', pitch θ_b, yaw φ_b about x_b
                                 "roll_b[rad]", "pitch_b[rad]", "yaw_b[rad]",
@@ -26,10 +26,15 @@ std::vector<std::string> flight_columns() {
     for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("force_") + who + "_" + ax + "[N]");
   for (const char* who : {"wing_1", "wing_2", "body"})
     for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("moment_") + who + "_" + ax + "[N*m]");
+  for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("omega_b_") + ax + "[rad/s]");
+  if (controlled)
+    for (const char* n : {"flap_amplitude_1[rad]", "flap_bias_1[rad]", "flap_amplitude_2[rad]",
+                          "flap_bias_2[rad]"})
+      c.push_back(n);
   return c;
 }
 
-void flight_values(const FlightSample& s, std::vector<double>& v) {
+void flight_values(const FlightSample& s, bool controlled, std::vector<double>& v) {
   v.clear();
   v.push_back(s.t);
   // q order is [x, y, z, φ_b, θ_b, ψ_b, ...]; columns list roll (ψ_b), pitch, yaw (φ_b).
@@ -52,6 +57,12 @@ void flight_values(const FlightSample& s, std::vector<double>& v) {
     for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
   for (const Vec3* f : {&L.tau_wing_i[0], &L.tau_wing_i[1], &L.tau_body_b})
     for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(s.omega_b[a]);
+  if (controlled)
+    for (int i = 0; i < 2; ++i) {
+      v.push_back(s.amplitude[i]);
+      v.push_back(s.bias[i]);
+    }
 }
 
 std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std::string& dir,
@@ -83,13 +94,14 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
   FlightSample last;
   bool first = true;
   {
-    CsvRecorder csv(dir + "/timeseries.csv", flight_columns());
+    const bool controlled = mc.model.controller.has_value();
+    CsvRecorder csv(dir + "/timeseries.csv", flight_columns(controlled));
     std::vector<double> row;
     try {
       simulate_flight(
           mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
           [&](const FlightSample& s) {
-            flight_values(s, row);
+            flight_values(s, controlled, row);
             csv.write(row);
             max_pitch = std::max(max_pitch, std::abs(s.q[kThetaB]));
             const double power = s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2];

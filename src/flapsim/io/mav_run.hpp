@@ -11,9 +11,10 @@
 namespace flapsim::io {
 
 /// Column names of a vehicle run, "name[unit]" (ARCHITECTURE.md §4).
-std::vector<std::string> flight_columns();
-/// Values of a sample in the order of flight_columns().
-void flight_values(const mav::FlightSample& s, std::vector<double>& out);
+/// With a controller, also its amplitude and bias per wing.
+std::vector<std::string> flight_columns(bool controlled);
+/// Values of a sample in the order of flight_columns(controlled).
+void flight_values(const mav::FlightSample& s, bool controlled, std::vector<double>& out);
 
 /// Simulates the case, streaming into `dir`; a diverging run leaves its samples and a "failed"
 /// summary before the SimulationError propagates.

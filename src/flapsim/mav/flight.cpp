@@ -12,10 +12,10 @@ namespace {
 constexpr std::array<int, 8> kReduced = {kXb, kYb, kZb, kPhiB, kThetaB, kPsiB, kTheta1, kTheta2};
 const double kSwitch = 1.0 / std::sqrt(2.0);  // |cos θ_b| below which the other set is used
 
-// Prescribed flap angles at t into q, q̇ (φ_1 = -φ̂, φ_2 = +φ̂, spec §0.3).
-void set_flaps(const control::Profile& flap, double t, FullState& s) {
-  const control::AngleSample phi = flap.evaluate(t);
+// Prescribed flap angles at t into q, q̇ (φ_1 = -φ̂_1, φ_2 = +φ̂_2, spec §0.3).
+void set_flaps(const FlapCommander& cmd, double t, FullState& s) {
   for (int i = 0; i < 2; ++i) {
+    const control::AngleSample phi = cmd.command(i, t);
     const double sigma = i == 0 ? -1.0 : 1.0;
     s.q[flap_index(i)] = sigma * phi.value;
     s.qd[flap_index(i)] = sigma * phi.rate;
@@ -66,7 +66,25 @@ Vec3 euler_rates(const Vec3& Th, const Vec3& omega_b) {
   return body_rate_map(T[0], T[1]).inverse() * omega_b;
 }
 
-FlightDynamics::FlightDynamics(const FlightModel& model) : model_(model) {}
+FlapCommander::FlapCommander(const FlightModel& m) : profile_(&m.flap) {
+  if (m.controller) ctrl_.emplace(*m.controller);
+}
+
+control::AngleSample FlapCommander::command(int wing, double t) const {
+  return ctrl_ ? ctrl_->command(wing, t) : profile_->evaluate(t);
+}
+
+void FlapCommander::observe(double t, const Vec3& position, const Mat3& R_b, const Vec3& velocity,
+                            const Vec3& omega_b) {
+  if (!ctrl_) return;
+  const Vec3 Th = euler_angles(R_b);
+  control::Vec6 q, qd;
+  q << position, Th;
+  qd << velocity, euler_rates(Th, omega_b);
+  ctrl_->update(t, q, qd);
+}
+
+FlightDynamics::FlightDynamics(const FlightModel& model) : model_(model), commander_(model) {}
 
 FullState FlightDynamics::full_state(double t, const State& y) const {
   FullState s;
@@ -76,7 +94,7 @@ FullState FlightDynamics::full_state(double t, const State& y) const {
     s.q[kReduced[a]] = y[a];
     s.qd[kReduced[a]] = y[8 + a];
   }
-  set_flaps(model_.flap, t, s);
+  set_flaps(commander_, t, s);
   const Vec3 Th = s.q.segment<3>(kPhiB), Thd = s.qd.segment<3>(kPhiB);
   s.chart = primed_ ? dual_euler_chart(Th, Thd) : euler_chart(Th, Thd);
   return s;
@@ -136,6 +154,11 @@ void FlightDynamics::after_step(double t, State& y) {
     primed_ = !primed_;
   }
   if (model_.coupling == AddedMassCoupling::kLagged) qdd_lag_ = accelerations(t, y, load(t, y)).qdd;
+  if (commander_.active()) {
+    const FullState s = full_state(t, y);
+    commander_.observe(t, s.q.head<3>(), s.chart.R_b, s.qd.head<3>(),
+                       s.chart.G * s.qd.segment<3>(kPhiB));
+  }
 }
 
 FlightDynamics::State initial_state(const Vec10& q0, const Vec10& qd0) {
@@ -164,7 +187,7 @@ FullState QuaternionFlightDynamics::full_state(double t, const State& y) const {
   s.q[kTheta2] = y[8];
   s.qd[kTheta1] = y[16];
   s.qd[kTheta2] = y[17];
-  set_flaps(model_.flap, t, s);
+  set_flaps(commander_, t, s);
   s.chart = body_rate_chart(quaternion_R_b(u));
   return s;
 }
@@ -227,13 +250,17 @@ QuaternionFlightDynamics::State QuaternionFlightDynamics::rhs(double t, const St
   return derivative(t, y, load(t, y));
 }
 
-void QuaternionFlightDynamics::after_step(double, State& y) const {
+void QuaternionFlightDynamics::after_step(double t, State& y) {
   Eigen::Vector4d u(y[3], y[4], y[5], y[6]), ud(y[12], y[13], y[14], y[15]);
   u.normalize();
   ud -= u.dot(ud) * u;
   for (int a = 0; a < 4; ++a) {
     y[3 + a] = u[a];
     y[12 + a] = ud[a];
+  }
+  if (commander_.active()) {
+    const FullState s = full_state(t, y);
+    commander_.observe(t, s.q.head<3>(), s.chart.R_b, s.qd.head<3>(), s.qd.segment<3>(kPhiB));
   }
 }
 
@@ -264,6 +291,11 @@ FlightSample make_sample(const Dyn& dyn, const FlightModel& model, double t,
   s.q.segment<3>(kPhiB) = Th;
   s.qd.segment<3>(kPhiB) = euler_rates(Th, k.omega_b);
   s.total = s.loads.total(acc.qdd);  // q̈ in the coordinates the loads' Jacobians use
+  const auto& ctrl = dyn.commander().controller();
+  for (int i = 0; i < 2; ++i) {
+    s.amplitude[i] = ctrl ? ctrl->amplitude(i) : 0.0;
+    s.bias[i] = ctrl ? ctrl->bias(i) : 0.0;
+  }
   return s;
 }
 

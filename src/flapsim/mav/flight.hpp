@@ -6,8 +6,10 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 
+#include "flapsim/control/flap_controller.hpp"
 #include "flapsim/control/profile.hpp"
 #include "flapsim/integrate/driver.hpp"
 #include "flapsim/mav/flight_aero.hpp"
@@ -38,6 +40,24 @@ struct FlightModel {
   wing::HingeLimit bending;  ///< extra bending torque (3.59) on both pitch rows (kStiffness or kNone)
   AddedMassCoupling coupling = AddedMassCoupling::kStrong;
   Attitude attitude = Attitude::kDualEuler;
+  /// PID control of amplitude and bias (3.44)-(3.46); replaces `flap` when set.
+  std::optional<control::FlapControllerParams> controller;
+};
+
+/// The commanded flap angles of both wings: the model's profile, or its controller's output.
+class FlapCommander {
+ public:
+  explicit FlapCommander(const FlightModel& m);
+  control::AngleSample command(int wing, double t) const;
+  /// Feeds the controller the body state (first Euler set) after a step; no-op without one.
+  void observe(double t, const Vec3& position, const Mat3& R_b, const Vec3& velocity,
+               const Vec3& omega_b);
+  bool active() const { return ctrl_.has_value(); }
+  const std::optional<control::FlapController>& controller() const { return ctrl_; }
+
+ private:
+  const control::Profile* profile_;
+  std::optional<control::FlapController> ctrl_;
 };
 
 /// z-y-x Euler angles [φ_b, θ_b, ψ_b] of a rotation R = R_x(φ) R_y(θ) R_z(ψ) (A.1a), θ in
@@ -72,8 +92,10 @@ class FlightDynamics {
   /// keeps the accelerations of the step just taken.
   void after_step(double t, State& y);
   bool projects_after_step() const {
-    return model_.coupling == AddedMassCoupling::kLagged || model_.attitude == Attitude::kDualEuler;
+    return model_.coupling == AddedMassCoupling::kLagged ||
+           model_.attitude == Attitude::kDualEuler || commander_.active();
   }
+  const FlapCommander& commander() const { return commander_; }
   /// True while the primed (second) Euler set is in use.
   bool primed() const { return primed_; }
 
@@ -86,6 +108,7 @@ class FlightDynamics {
   State pack(const State& y, const Vec10& qdd) const;
 
   const FlightModel& model_;
+  FlapCommander commander_;
   Vec10 qdd_lag_ = Vec10::Zero();
   bool primed_ = false;
 };
@@ -98,22 +121,25 @@ class QuaternionFlightDynamics {
   using State = std::array<double, 18>;
   using Load = FlightLoads;
 
-  explicit QuaternionFlightDynamics(const FlightModel& model) : model_(model) {}
+  explicit QuaternionFlightDynamics(const FlightModel& model) : model_(model), commander_(model) {}
   /// Quasi-velocity state (ω_b in place of the attitude rates) for the equations and loads.
   FullState full_state(double t, const State& y) const;
   Load load(double t, const State& y) const;
   State derivative(double t, const State& y, const Load& load) const;
   State rhs(double t, const State& y) const;
-  /// Renormalises u and removes the part of u̇ along u (the constraint and its rate).
-  void after_step(double t, State& y) const;
+  /// Renormalises u and removes the part of u̇ along u (the constraint and its rate); feeds the
+  /// controller.
+  void after_step(double t, State& y);
   bool projects_after_step() const { return true; }
   /// Accelerations (ν̇ = [r̈_b, ω̇_b, wing]) and drive torques.
   PrescribedFlapAccel accelerations(const FullState& s, const Kinematics& k, const Load& L,
                                     const State& y) const;
   const FlightModel& model() const { return model_; }
+  const FlapCommander& commander() const { return commander_; }
 
  private:
   const FlightModel& model_;
+  FlapCommander commander_;
 };
 
 /// Initial reduced state: body position, attitude and wing pitch (rates zero unless given).
@@ -126,6 +152,7 @@ struct FlightSample {
   Vec10 q, qd, qdd;
   std::array<double, 2> drive_torque{};
   Vec3 omega_b = Vec3::Zero();  ///< body angular velocity, F_b
+  std::array<double, 2> amplitude{}, bias{};  ///< a_i, b_i of the flap command (3.44)
   double kinetic = 0, potential = 0;
   FlightLoads loads;    ///< as used by the equations (q̈ part in the added-mass matrix)
   ExternalLoads total;  ///< the loads with their q̈ part, for output
