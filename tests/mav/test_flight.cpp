@@ -251,3 +251,32 @@ TEST(Control, CommandIsSmoothAcrossUpdatesAndFollowsThePidLaw) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+TEST(Ground, VehicleDroppedOnItsLegsOscillatesAboutTheStaticDeflection) {
+  // At rest on two leg springs, released: x_b oscillates between 0 and -2δ, δ = m g / (2 k).
+  const config::MavCase mc = config::load_mav_case(
+      kCases + "mav/mav2_jump.yaml",
+      {{"aero.model", "none"}, {"kinematics.flap.amplitude", "0"}, {"time.end", "0.1 s"}});
+  double lowest = 0;
+  simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
+                  [&](const FlightSample& s) { lowest = std::min(lowest, s.q[kXb]); });
+  const MavModel& v = mc.model.vehicle;
+  const double m = v.body.mass + v.wings[0].mass + v.wings[1].mass;
+  const double delta = m * v.gravity / (2 * mc.model.ground->stiffness);
+  EXPECT_NEAR(lowest, -2 * delta, 0.02 * delta);
+}
+
+TEST(Ground, GroundPushesOnlyLegsBelowTheirInitialHeight) {
+  GroundContact g{2.0, {Vec3(-5e-3, 0, 3e-3), Vec3(-5e-3, 0, -3e-3)}, {-5e-3, -5e-3}};
+  const auto [f0, t0] = ground_loads(g, Vec3(1e-3, 0, 0), Mat3::Identity());  // lifted: no force
+  EXPECT_EQ(f0.norm(), 0.0);
+  const auto [f1, t1] = ground_loads(g, Vec3(-1e-3, 0, 0), Mat3::Identity());
+  EXPECT_NEAR(f1.x(), 2 * 2.0 * 1e-3, 1e-15);  // both legs 1 mm in
+  EXPECT_NEAR(t1.norm(), 0.0, 1e-18);           // symmetric: no moment
+}
+
+}  // namespace
+}  // namespace flapsim::mav

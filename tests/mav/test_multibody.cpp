@@ -67,6 +67,33 @@ TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
   EXPECT_LT(worst_h, 1e-11);
 }
 
+TEST_P(MujocoReference, DriveTorquesOfEquation326EqualMujocoInverseDynamics) {
+  // Solve the reduced model (3.27) for given flap accelerations, hand the full q̈ to MuJoCo's
+  // inverse dynamics: the force it needs is the drive torque on the flap joints and nothing else.
+  const MavModel m = mav_preset(GetParam());
+  testing::MujocoMav mj(m);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int n = 0; n < 20; ++n) {
+    Vec10 q, qd;
+    random_state(rng, q, qd);
+    const std::array<double, 2> phidd{2e5 * u(rng), 2e5 * u(rng)};
+    const Kinematics k = kinematics(m, q, qd);
+    const PrescribedFlapAccel acc = prescribed_flap_dynamics(m, k, q, phidd, {});
+    mj.set_state(q, qd);
+    Vec10 nu_dot = testing::MujocoMav::velocity_map(q) * acc.qdd;
+    nu_dot.segment<3>(kPhiB) += k.alpha0_b;  // Ġ q̇
+    for (int a = 0; a < 10; ++a) mj.data()->qacc[a] = nu_dot[a] * (a < 3 ? 1e3 : 1.0);
+    mj_inverse(mj.model(), mj.data());
+    const double* f = mj.data()->qfrc_inverse;
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(f[flap_index(i)] * 1e-12, acc.drive_torque[i], 1e-9 * std::abs(acc.drive_torque[i]));
+    const double scale = std::abs(acc.drive_torque[0]) + std::abs(acc.drive_torque[1]);
+    for (int a : {3, 4, 5, 7, 9}) EXPECT_LT(std::abs(f[a] * 1e-12), 1e-9 * scale) << a;
+    for (int a : {0, 1, 2}) EXPECT_LT(std::abs(f[a] * 1e-9), 1e-9 * scale / 1e-2) << a;  // N vs N*m over 1 cm
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AppendixB, MujocoReference, ::testing::Values("MAV_I", "MAV_II"));
 
 TEST(Multibody, MassMatrixIsSymmetricPositiveDefinite) {

@@ -195,6 +195,19 @@ MavCase load_mav_case(const std::string& file,
     init->finish();
   }
 
+  if (auto g = root.optional_child("ground")) {  // (3.60)
+    mav::GroundContact gc;
+    gc.stiffness = g->quantity("leg_stiffness", units::Dimension{"N/m"}, Bounds::positive());
+    for (const auto& p : g->triple_list("legs", kLength)) gc.legs_b.emplace_back(p[0], p[1], p[2]);
+    if (gc.legs_b.empty())
+      g->fail("legs", "give the leg-tip positions in F_b as a list of [x, y, z] (the leg-tip "
+                      "geometry is not reported in the dissertation)");
+    const Mat3 R0 = mav::euler_chart(mc.q0.segment<3>(mav::kPhiB), Vec3::Zero()).R_b;
+    for (const Vec3& p : gc.legs_b) gc.ground.push_back(mc.q0.x() + (R0.transpose() * p).x());
+    g->finish();
+    fm.ground = gc;
+  }
+
   const Node time = root.child("time");
   const double f = fm.flap.frequency();
   if (time.has("end") == time.has("cycles"))

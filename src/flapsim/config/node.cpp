@@ -195,6 +195,31 @@ std::vector<double> Node::quantity_list(const std::string& key,
   return out;
 }
 
+std::vector<std::array<double, 3>> Node::triple_list(const std::string& key,
+                                                     const units::Dimension& dim) const {
+  YAML::Node n = get(key);
+  std::vector<std::array<double, 3>> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) fail(key, "expected a list of [x, y, z] triples");
+  nlohmann::json rec = nlohmann::json::array();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsSequence() || n[i].size() != 3)
+      fail(key, fmt::format("item {}: expected [x, y, z]", i + 1));
+    std::array<double, 3> p{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      try {
+        p[a] = units::to_si(n[i][a].as<std::string>(), dim);
+      } catch (const std::exception& e) {
+        fail(key, fmt::format("item {}: {}", i + 1, e.what()));
+      }
+    }
+    out.push_back(p);
+    rec.push_back(p);
+  }
+  record(key, rec, dim.si);
+  return out;
+}
+
 int Node::integer_or(const std::string& key, int fallback, int min, int max) const {
   YAML::Node n = get(key);
   int v = fallback;

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -64,6 +65,9 @@ class Node {
   double quantity_or(const std::string& key, const units::Dimension& dim, double fallback,
                      Bounds bounds) const;
   std::vector<double> quantity_list(const std::string& key, const units::Dimension& dim) const;
+  /// A list of [a, b, c] triples of quantities (e.g. points), converted to SI.
+  std::vector<std::array<double, 3>> triple_list(const std::string& key,
+                                                 const units::Dimension& dim) const;
   int integer_or(const std::string& key, int fallback, int min, int max) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;

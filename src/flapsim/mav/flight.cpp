@@ -36,7 +36,13 @@ void assemble(const FlightModel& fm, const FullState& s, const Kinematics& k, co
 }
 
 FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t) {
-  return flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, fm.flap.frequency()}, t);
+  FlightLoads L = flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, fm.flap.frequency()}, t);
+  if (fm.ground) {
+    const auto [f, tau] = ground_loads(*fm.ground, s.q.head<3>(), k.R_b);
+    L.loads.f_body_0 += f;
+    L.loads.tau_body_b += tau;
+  }
+  return L;
 }
 
 // Quaternion (w, x, y, z) helpers: R_b = A(u)ᵀ with A the body-to-world rotation, and
@@ -51,6 +57,18 @@ Mat3 quaternion_R_b(const Eigen::Vector4d& u) {
 }
 
 }  // namespace
+
+std::pair<Vec3, Vec3> ground_loads(const GroundContact& g, const Vec3& r_b, const Mat3& R_b) {
+  Vec3 f = Vec3::Zero(), tau = Vec3::Zero();
+  for (std::size_t j = 0; j < g.legs_b.size(); ++j) {
+    const double x = r_b.x() + (R_b.transpose() * g.legs_b[j]).x();  // leg-tip height
+    if (x >= g.ground[j]) continue;
+    const Vec3 fj(-g.stiffness * (x - g.ground[j]), 0, 0);  // (3.60), upward
+    f += fj;
+    tau += g.legs_b[j].cross(R_b * fj);  // (r_leg - r_b) × f, in F_b
+  }
+  return {f, tau};
+}
 
 Vec3 euler_angles(const Mat3& R) {
   // R = R_x(φ) R_y(θ) R_z(ψ): R(0,2) = -sin θ, R(0,0:1) = cos θ [cos ψ, sin ψ],

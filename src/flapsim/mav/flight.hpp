@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "flapsim/control/flap_controller.hpp"
@@ -31,6 +32,17 @@ enum class Attitude {
   kQuaternion,  ///< unit quaternion with the constraint-force treatment of |u| = 1 (3.36), (3.37)
 };
 
+/// Leg–ground bounce (3.60): each leg tip is pushed up by k (x_0 - x) while it is below the
+/// height x_0 it had at t = 0 (the ground).
+struct GroundContact {
+  double stiffness = 0;        ///< k_leg [N/m]
+  std::vector<Vec3> legs_b;    ///< leg-tip positions in F_b, from the body CoM [m]
+  std::vector<double> ground;  ///< ground height under each leg (its initial x0 coordinate) [m]
+};
+
+/// Force (F0) and moment about the CoM (F_b) of the ground on the body.
+std::pair<Vec3, Vec3> ground_loads(const GroundContact& g, const Vec3& r_b, const Mat3& R_b);
+
 /// Everything that defines a flight; immutable.
 struct FlightModel {
   MavModel vehicle;
@@ -40,6 +52,7 @@ struct FlightModel {
   wing::HingeLimit bending;  ///< extra bending torque (3.59) on both pitch rows (kStiffness or kNone)
   AddedMassCoupling coupling = AddedMassCoupling::kStrong;
   Attitude attitude = Attitude::kDualEuler;
+  std::optional<GroundContact> ground;  ///< (3.60), jumps from the ground
   /// PID control of amplitude and bias (3.44)-(3.46); replaces `flap` when set.
   std::optional<control::FlapControllerParams> controller;
 };
