@@ -104,6 +104,52 @@ TEST(Convergence, WithQsAerodynamicsOrdersAreLimitedByTheModelNotTheSchemes) {
   EXPECT_GT(rk4, 1.3);
 }
 
+// A smooth split system: x'' = -x + L with the state-dependent load L = cos(t) x. (QS wing loads
+// have kinks at stroke reversal, which hide the order of any load extrapolation.)
+struct ForcedOscillator {
+  using State = std::array<double, 2>;
+  using Load = double;
+  Load load(double t, const State& y) const { return std::cos(t) * y[0]; }
+  State derivative(double, const State& y, Load L) const { return {y[1], -y[0] + L}; }
+};
+
+double forced_end(Scheme s, int n, int order, int samples) {
+  ForcedOscillator sys;
+  StepSettings st;
+  st.scheme = s;
+  st.dt = 2.0 / n;
+  st.output_dt = 2.0;
+  st.extrapolation_order = order;
+  st.extrapolation_samples = samples;
+  return run(sys, ForcedOscillator::State{1, 0}, 0.0, 2.0, st, [](double, const auto&) {})[0];
+}
+
+TEST(Convergence, ExtrapolatedLoadRk4IsThirdOrder) {
+  // Eq. (3.43): with r >= 2 the extrapolated loads are O(h³) accurate once the history is full;
+  // the first steps (fewer samples, lower order, as a flow solver has no past) cap the measured
+  // global order at 3 ("quasi-4th order" in the dissertation's words). Measured: 2.98 (r = 2 and 3).
+  const double ref = forced_end(Scheme::kRk4, 64000, 0, 1);
+  for (int r : {2, 3}) {
+    const double e1 = std::abs(forced_end(Scheme::kExtrapolatedRk4, 200, r, r + 2) - ref);
+    const double e2 = std::abs(forced_end(Scheme::kExtrapolatedRk4, 400, r, r + 2) - ref);
+    EXPECT_NEAR(std::log2(e1 / e2), 3.0, 0.3) << "r = " << r;
+  }
+  // Constant extrapolation (r = 0) is first order in the load: the order drops, as it must.
+  const double c1 = std::abs(forced_end(Scheme::kExtrapolatedRk4, 200, 0, 1) - ref);
+  const double c2 = std::abs(forced_end(Scheme::kExtrapolatedRk4, 400, 0, 1) - ref);
+  EXPECT_LT(std::log2(c1 / c2), 1.5);
+}
+
+TEST(Convergence, ExtrapolationWeightsReproducePolynomialsExactly) {
+  const std::deque<double> t = {0.0, 0.1, 0.2, 0.3, 0.4};
+  const auto f = [](double x) { return 1 - 2 * x + 3 * x * x; };
+  const Eigen::VectorXd w = extrapolation_weights(t, 0.45, 2);
+  double p = 0;
+  for (int j = 0; j < 5; ++j) p += w[j] * f(t[static_cast<std::size_t>(j)]);
+  EXPECT_NEAR(p, f(0.45), 1e-12);
+  EXPECT_NEAR(w.sum(), 1.0, 1e-12);  // constants are kept
+}
+
 TEST(Convergence, WithoutTheRotationalKinkRk4RecoversHighOrderWithAerodynamics) {
   wing::WingModel m = test_model(true);
   m.qs.coefficients.C_rot = 0;  // the only C0 term; the others are C1 or smoother

@@ -49,6 +49,24 @@ struct QsLoads {
   Vec3 moment_total() const { return moment_w[0] + moment_w[1] + moment_w[2] + moment_w[3]; }
 };
 
+/// Linear combinations of loads (for load extrapolation, Eq. 3.43); alpha is combined too.
+inline QsLoads operator+(QsLoads a, const QsLoads& b) {
+  for (int k = 0; k < kComponents; ++k) {
+    a.force[k] += b.force[k];
+    a.moment_w[k] += b.moment_w[k];
+  }
+  a.alpha += b.alpha;
+  return a;
+}
+inline QsLoads operator*(double s, QsLoads a) {
+  for (int k = 0; k < kComponents; ++k) {
+    a.force[k] *= s;
+    a.moment_w[k] *= s;
+  }
+  a.alpha *= s;
+  return a;
+}
+
 /// Fluid density and coefficients: the immutable part of the QS model.
 struct QsModel {
   QsCoefficients coefficients;

@@ -218,11 +218,17 @@ MavCase load_mav_case(const std::string& file,
   } else {
     mc.t_end = time.quantity("end", kTime, Bounds::positive());
   }
-  const std::string scheme = time.choice_or("integrator", {"rk4", "modified-euler", "dopri5"}, "rk4");
+  const std::string scheme = time.choice_or("integrator", {"rk4", "modified-euler", "dopri5", "extrapolated-rk4"}, "rk4");
   using integrate::Scheme;
-  mc.steps.scheme = scheme == "rk4" ? Scheme::kRk4
+  mc.steps.scheme = scheme == "rk4"              ? Scheme::kRk4
                     : scheme == "modified-euler" ? Scheme::kModifiedEuler
-                                                 : Scheme::kDormandPrince;
+                    : scheme == "dopri5"         ? Scheme::kDormandPrince
+                                                 : Scheme::kExtrapolatedRk4;
+  if (mc.steps.scheme == Scheme::kExtrapolatedRk4) {  // Eq. (3.43)
+    mc.steps.extrapolation_order = time.integer_or("extrapolation_order", 2, 0, 6);
+    mc.steps.extrapolation_samples =
+        time.integer_or("extrapolation_samples", 5, mc.steps.extrapolation_order + 1, 50);
+  }
   // Default: 1000 steps per cycle (the dissertation's 0.1 ms at 100 Hz is 100; QS runs afford more).
   mc.steps.dt = time.quantity_or("dt", kTime, f > 0 ? 1.0 / (1000 * f) : 1e-5, Bounds::positive());
   if (mc.steps.dt > mc.t_end) time.fail("dt", "time step is longer than the run");

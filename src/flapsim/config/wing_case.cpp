@@ -286,11 +286,17 @@ WingCase load_wing_case(const std::string& file,
     run.t_end = time.quantity("end", kTime, Bounds::positive());
   }
   const std::string scheme =
-      time.choice_or("integrator", {"rk4", "modified-euler", "dopri5"}, "rk4");
+      time.choice_or("integrator", {"rk4", "modified-euler", "dopri5", "extrapolated-rk4"}, "rk4");
   using integrate::Scheme;
   run.steps.scheme = scheme == "rk4"              ? Scheme::kRk4
                      : scheme == "modified-euler" ? Scheme::kModifiedEuler
-                                                  : Scheme::kDormandPrince;
+                     : scheme == "dopri5"         ? Scheme::kDormandPrince
+                                                  : Scheme::kExtrapolatedRk4;
+  if (run.steps.scheme == Scheme::kExtrapolatedRk4) {  // Eq. (3.43)
+    run.steps.extrapolation_order = time.integer_or("extrapolation_order", 2, 0, 6);
+    run.steps.extrapolation_samples =
+        time.integer_or("extrapolation_samples", 5, run.steps.extrapolation_order + 1, 50);
+  }
   // Default: 1000 steps per flapping cycle (the dissertation's 0.1 ms at 100 Hz is 100).
   const double dt_default = freq > 0 ? 1.0 / (1000.0 * freq) : run.t_end / 1e5;
   run.steps.dt = time.quantity_or("dt", kTime, dt_default, Bounds::positive());

@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/integrate/extrapolated_rk4.hpp"
 #include "flapsim/integrate/schemes.hpp"
 
 namespace flapsim::integrate {
@@ -21,6 +22,8 @@ struct StepSettings {
   double rtol = 1e-8;      ///< adaptive only
   double atol = 1e-10;     ///< adaptive only
   double output_dt = 0;    ///< spacing of output samples [s]; 0 means every step
+  int extrapolation_order = 2;    ///< r of Eq. (3.43)
+  int extrapolation_samples = 5;  ///< N of Eq. (3.43)
 };
 
 /// Called every 1024 steps with the current time, e.g. to report progress.
@@ -63,6 +66,7 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
   if (s.scheme != Scheme::kDormandPrince) {
     const long per_out = std::max(1L, std::lround(out_dt / s.dt));
     long step = 0;
+    LoadHistory<typename System::Load> history{s.extrapolation_order, s.extrapolation_samples, {}, {}};
     for (long k = 1; k <= n_out; ++k) {
       const double ta = t_at(k - 1), tb = t_at(k);
       // Whole output intervals take per_out equal steps; the tail interval as many as keep h <= dt.
@@ -72,6 +76,7 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
       for (long j = 0; j < m; ++j, ++step) {
         const double t = ta + static_cast<double>(j) * h;
         if (s.scheme == Scheme::kModifiedEuler) modified_euler_step(sys, t, y, h);
+        else if (s.scheme == Scheme::kExtrapolatedRk4) extrapolated_rk4_step(sys, t, y, h, history);
         else rk4_step(sys, t, y, h);
         if constexpr (detail::has_after_step<System>) sys.after_step(t + h, y);
         detail::check_finite(y, t + h);

@@ -25,6 +25,7 @@ enum class Scheme {
   kModifiedEuler,  ///< Eq. (2.11): Heun with the load frozen at t_n (2nd order when L is smooth)
   kRk4,            ///< classic fourth-order Runge–Kutta, load re-evaluated at every stage
   kDormandPrince,  ///< adaptive Dormand–Prince 5(4) with dense output at the output times
+  kExtrapolatedRk4,  ///< Eq. (3.43): RK4 with loads extrapolated from past steps (CFD coupling)
 };
 
 std::string to_string(Scheme s);

@@ -111,6 +111,54 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
 
 }  // namespace
 
+ExternalLoads operator+(ExternalLoads a, const ExternalLoads& b) {
+  a.f_body_0 += b.f_body_0;
+  a.tau_body_b += b.tau_body_b;
+  for (int i = 0; i < 2; ++i) {
+    a.f_wing_0[i] += b.f_wing_0[i];
+    a.tau_wing_i[i] += b.tau_wing_i[i];
+  }
+  return a;
+}
+
+ExternalLoads operator*(double s, ExternalLoads a) {
+  a.f_body_0 *= s;
+  a.tau_body_b *= s;
+  for (int i = 0; i < 2; ++i) {
+    a.f_wing_0[i] *= s;
+    a.tau_wing_i[i] *= s;
+  }
+  return a;
+}
+
+FlightLoads operator+(FlightLoads a, const FlightLoads& b) {
+  a.loads = a.loads + b.loads;
+  a.added_mass += b.added_mass;
+  a.body_normal_force += b.body_normal_force;
+  a.body_force_qdd += b.body_force_qdd;
+  a.body_moment_qdd += b.body_moment_qdd;
+  for (int i = 0; i < 2; ++i) {
+    a.wing_qs[i] = a.wing_qs[i] + b.wing_qs[i];
+    a.wing_force_qdd[i] += b.wing_force_qdd[i];
+    a.wing_moment_qdd[i] += b.wing_moment_qdd[i];
+  }
+  return a;
+}
+
+FlightLoads operator*(double s, FlightLoads a) {
+  a.loads = s * a.loads;
+  a.added_mass *= s;
+  a.body_normal_force *= s;
+  a.body_force_qdd *= s;
+  a.body_moment_qdd *= s;
+  for (int i = 0; i < 2; ++i) {
+    a.wing_qs[i] = s * a.wing_qs[i];
+    a.wing_force_qdd[i] *= s;
+    a.wing_moment_qdd[i] *= s;
+  }
+  return a;
+}
+
 ExternalLoads FlightLoads::total(const Vec10& qdd) const {
   ExternalLoads L = loads;
   for (int i = 0; i < 2; ++i) {

@@ -70,6 +70,12 @@ struct FlightLoads {
   ExternalLoads total(const Vec10& qdd) const;
 };
 
+/// Linear combinations (load extrapolation, Eq. 3.43).
+ExternalLoads operator+(ExternalLoads a, const ExternalLoads& b);
+ExternalLoads operator*(double s, ExternalLoads a);
+FlightLoads operator+(FlightLoads a, const FlightLoads& b);
+FlightLoads operator*(double s, FlightLoads a);
+
 FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,
                          const Vec10& qd, const FlapCommand& flap, double t);
 
