@@ -31,10 +31,13 @@ demo: build
 	  --vary 'hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad' \
 	  --vary 'kinematics.flap.frequency=100 Hz,120 Hz' --out $(DEMO_DIR)/hinge-stiffness-sweep
 	$(FLAPSIM) plot $(DEMO_DIR)/hinge-stiffness-sweep
+	$(FLAPSIM) mav cases/mav/mav2_underwater_test1.yaml --out $(DEMO_DIR)/mav2-underwater
+	$(FLAPSIM) plot $(DEMO_DIR)/mav2-underwater
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
 
 bench: build
 	$(BUILD)/bench/flapsim_bench_wing
+	$(BUILD)/bench/flapsim_bench_mav
 
 clean:
 	rm -rf $(BUILD)

@@ -116,3 +116,18 @@ flapsim_cli_test(plot_empty_directory_fails 1
   --pre [[mkdir @TMP@/empty]]
   --check [[test ! -e @TMP@/empty/plots]]
   -- ${FLAPSIM} plot @TMP@/empty)
+
+# --- vehicle ------------------------------------------------------------------------------------
+flapsim_cli_test(mav_run_writes_run_directory 0 [[^$]]
+  --check [[test -s @TMP@/out/timeseries.csv && test -s @TMP@/out/summary.json && test -s @TMP@/out/case.yaml]]
+  --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]
+  --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q '^t\[s\],x_b\[m\],y_b\[m\],z_b\[m\],roll_b\[rad\],pitch_b\[rad\],yaw_b\[rad\],phi_1\[rad\],theta_1\[rad\],phi_2\[rad\],theta_2\[rad\]']]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set time.end=0.02s --quiet --out @TMP@/out)
+flapsim_cli_test(mav_diverging_run_keeps_rows_and_failed_summary 1 [[non-finite|diverg]]
+  --check [[grep -q '"status": "failed"' @TMP@/out/summary.json]]
+  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav2_underwater_test1.yaml --set aero.added_mass=lagged --set time.end=0.3s --quiet --out @TMP@/out)
+flapsim_cli_test(mav_plot_writes_path_and_animation 0 [[^$]]
+  --pre "${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set time.end=0.02s --quiet --out @TMP@/run"
+  --check [[test -s @TMP@/run/plots/path.png && test -s @TMP@/run/plots/flight.gif && test -s @TMP@/run/plots/body_attitude.png]]
+  -- ${FLAPSIM} plot @TMP@/run --quiet)

@@ -280,3 +280,32 @@ TEST(Ground, GroundPushesOnlyLegsBelowTheirInitialHeight) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+std::string mav_error(const std::map<std::string, std::string>& overrides) {
+  try {
+    config::load_mav_case(kCases + "mav/mav1_open_loop.yaml", overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(MavCase, BadInputIsReportedWithTheKeyAndReason) {
+  EXPECT_NE(mav_error({{"vehicle.preset", "MAV_III"}}).find("vehicle.preset: 'MAV_III' is not one of"),
+            std::string::npos);
+  EXPECT_NE(mav_error({{"vehicle.hinge_stiffness", "-1 uN*m/rad"}}).find("non-physical"), std::string::npos);
+  EXPECT_NE(mav_error({{"aero.wing.spam", "1"}}).find("unknown key 'aero.wing.spam'"), std::string::npos);
+  EXPECT_NE(mav_error({{"aero.body.diameter", "3 mg"}}).find("wrong dimension"), std::string::npos);
+  EXPECT_NE(mav_error({{"attitude", "matrix"}}).find("attitude: 'matrix' is not one of"), std::string::npos);
+  EXPECT_NE(mav_error({{"time.integrator", "dopri5"}}).find("adaptive scheme"), std::string::npos);
+  EXPECT_NE(mav_error({{"ground.leg_stiffness", "1 N/m"}}).find("ground.legs"), std::string::npos);
+  EXPECT_NE(mav_error({{"aero.wing.preset", "P99"}}).find("unknown QS preset"), std::string::npos);
+  // The file and line are named for keys in the file.
+  EXPECT_NE(mav_error({{"time.dt", "1 s"}}).find("time.dt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace flapsim::mav
