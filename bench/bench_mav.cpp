@@ -1,10 +1,13 @@
 // Whole-vehicle equations of motion against MuJoCo's mj_forward on the same vehicle, side by side
-// (issue 3: one right-hand side, target <= 2x MuJoCo). The QS loads are not part of this yet.
+// (issue 3: one right-hand side, target <= 2x MuJoCo), and whole flights (target: 1 s of MAV I
+// flight with QS loads at dt = 10 us, RK4, faster than real time).
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "flapsim/config/mav_case.hpp"
+#include "flapsim/mav/flight.hpp"
 #include "flapsim/mav/multibody.hpp"
 #include "mujoco_model.hpp"
 
@@ -41,6 +44,28 @@ void BM_FlapsimFreeRhs(benchmark::State& s) {
   }
 }
 BENCHMARK(BM_FlapsimFreeRhs);
+
+// One right-hand side of the QS flight: kinematics, wing (2 x 20 strips) and body QS loads,
+// added-mass matrix, M, C q̇, ∂V/∂q and the 8x8 solve.
+void BM_FlightRhsWithQs(benchmark::State& s) {
+  const flapsim::config::MavCase mc =
+      flapsim::config::load_mav_case(std::string(FLAPSIM_SOURCE_DIR) + "/cases/mav/mav1_open_loop.yaml");
+  const FlightDynamics dyn(mc.model);
+  FlightDynamics::State y = initial_state(mc.q0, mc.qd0);
+  y[4] = 0.3, y[12] = 2.0, y[6] = 0.4;
+  for (auto _ : s) benchmark::DoNotOptimize(dyn.rhs(1e-3, y));
+}
+BENCHMARK(BM_FlightRhsWithQs);
+
+// 1 s of MAV I open-loop flight (100 cycles), dt = 10 us, RK4, samples every 0.1 ms.
+void BM_Mav1OneSecondFlight(benchmark::State& s) {
+  const flapsim::config::MavCase mc = flapsim::config::load_mav_case(
+      std::string(FLAPSIM_SOURCE_DIR) + "/cases/mav/mav1_open_loop.yaml", {{"time.end", "1 s"}});
+  for (auto _ : s)
+    simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
+                    [](const FlightSample& f) { benchmark::DoNotOptimize(f.q[0]); });
+}
+BENCHMARK(BM_Mav1OneSecondFlight)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_MujocoForward(benchmark::State& s) {
   const MavModel m = mav_preset("MAV_I");
