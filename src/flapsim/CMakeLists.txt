@@ -5,6 +5,7 @@ add_library(flapsim
   aero/qs_coefficients.cpp
   aero/qs_wing.cpp
   config/mav_case.cpp
+  config/sections.cpp
   config/node.cpp
   config/wing_case.cpp
   control/flap_controller.cpp

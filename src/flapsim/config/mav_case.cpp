@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "flapsim/aero/qs_coefficients.hpp"
-#include "flapsim/config/wing_case.hpp"
+#include "flapsim/config/sections.hpp"
 #include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -103,14 +103,7 @@ MavCase load_mav_case(const std::string& file,
                 : att == "dual-euler" ? mav::Attitude::kDualEuler
                                       : mav::Attitude::kQuaternion;
 
-  const Node fluid = root.has("fluid") ? root.child("fluid")
-                                       : Node(YAML::Node(YAML::NodeType::Map), source, "fluid",
-                                              &mc.resolved);
-  const std::string medium = fluid.choice_or("medium", {"air", "water"}, "air");
-  const double rho = fluid.quantity_or(
-      "density", kDensity, medium == "air" ? constants::rho_air : constants::rho_water,
-      Bounds::positive());
-  fluid.finish();
+  const double rho = parse_fluid_density(root, source, &mc.resolved);
 
   mav::FlightAero& a = fm.aero;
   a.density = rho;
@@ -209,43 +202,17 @@ MavCase load_mav_case(const std::string& file,
   }
 
   const Node time = root.child("time");
-  const double f = fm.flap.frequency();
-  if (time.has("end") == time.has("cycles"))
-    time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
-  if (time.has("cycles")) {
-    if (f <= 0) time.fail("cycles", "the flapping profile is not periodic; give 'end'");
-    mc.t_end = time.quantity("cycles", kOne, Bounds::positive()) / f;
-  } else {
-    mc.t_end = time.quantity("end", kTime, Bounds::positive());
-  }
-  const std::string scheme = time.choice_or("integrator", {"rk4", "modified-euler", "dopri5", "extrapolated-rk4"}, "rk4");
+  const TimeSpec ts = parse_time(time, fm.flap.frequency(), 100.0);  // ~100 samples per cycle
+  mc.t_end = ts.t_end;
+  mc.steps = ts.steps;
   using integrate::Scheme;
-  mc.steps.scheme = scheme == "rk4"              ? Scheme::kRk4
-                    : scheme == "modified-euler" ? Scheme::kModifiedEuler
-                    : scheme == "dopri5"         ? Scheme::kDormandPrince
-                                                 : Scheme::kExtrapolatedRk4;
-  if (mc.steps.scheme == Scheme::kExtrapolatedRk4) {  // Eq. (3.43)
-    mc.steps.extrapolation_order = time.integer_or("extrapolation_order", 2, 0, 6);
-    mc.steps.extrapolation_samples =
-        time.integer_or("extrapolation_samples", 5, mc.steps.extrapolation_order + 1, 50);
-  }
-  // Default: 1000 steps per cycle (the dissertation's 0.1 ms at 100 Hz is 100; QS runs afford more).
-  mc.steps.dt = time.quantity_or("dt", kTime, f > 0 ? 1.0 / (1000 * f) : 1e-5, Bounds::positive());
-  if (mc.steps.dt > mc.t_end) time.fail("dt", "time step is longer than the run");
   if (fm.controller && fm.controller->sampling_period < mc.steps.dt)
     time.fail("dt", "the controller's sampling period is shorter than the time step");
-  const double out_default =
-      f > 0 ? mc.steps.dt * std::max(1.0, std::round(1.0 / (100.0 * f) / mc.steps.dt)) : mc.steps.dt;
-  mc.steps.output_dt = time.quantity_or("output_dt", kTime, out_default, Bounds::positive());
-  mc.steps.rtol = time.quantity_or("rtol", kOne, 1e-8, Bounds::positive());
-  mc.steps.atol = time.quantity_or("atol", kOne, 1e-10, Bounds::positive());
-  if (mc.steps.scheme != Scheme::kDormandPrince) {
-    const double ratio = mc.steps.output_dt / mc.steps.dt;
-    if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1 - 1e-9)
-      time.fail("output_dt", fmt::format("must be a whole multiple of dt ({:g} s)", mc.steps.dt));
-  } else if (fm.coupling == mav::AddedMassCoupling::kLagged || fm.attitude != mav::Attitude::kEuler) {
+  if (mc.steps.scheme == Scheme::kDormandPrince &&
+      (fm.coupling == mav::AddedMassCoupling::kLagged || fm.attitude != mav::Attitude::kEuler ||
+       fm.controller)) {
     time.fail("integrator", "the adaptive scheme cannot switch Euler sets, renormalise the "
-                            "quaternion or lag the added mass; use rk4 (or attitude: euler)");
+                            "quaternion, lag the added mass or sample a controller; use rk4");
   }
   time.finish();
   root.finish();

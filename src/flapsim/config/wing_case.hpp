@@ -30,13 +30,4 @@ struct WingCase {
 WingCase load_wing_case(const std::string& file,
                         const std::map<std::string, std::string>& overrides = {});
 
-/// Sections shared with the vehicle tier.
-/// Profile (type: sinusoid | fourier | table).
-control::Profile parse_profile(const Node& node, const std::string& base_dir);
-/// Planform (shape: rectangle | semi-ellipse | ellipse | bio | table).
-aero::Planform parse_planform(const Node& node, const std::string& base_dir,
-                              std::optional<double> preset_le_offset);
-/// QS coefficient overrides, CoP law and rotational form, applied on top of `c`.
-void parse_coefficients(const Node& node, aero::QsCoefficients& c);
-
 }  // namespace flapsim::config

@@ -73,17 +73,9 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
   };
   const auto summary = [&](const std::string& status, const std::string& msg,
                            const std::map<std::string, double>* results) {
-    nlohmann::json s;
-    s["flapsim_version"] = version();
-    s["kind"] = "mav";
-    s["status"] = status;
-    if (!msg.empty()) s["message"] = msg;
-    s["case_file"] = mc.file;
-    s["overrides"] = mc.overrides;
-    s["case"] = mc.resolved.values;
-    s["case"]["name"] = mc.name;
-    s["units"] = mc.resolved.units;
-    s["wall_time[s]"] = elapsed();
+    nlohmann::json s = summary_head("mav", status, msg, mc.file, mc.overrides, mc.resolved.values,
+                                    mc.name, mc.resolved.units, elapsed());
+    if (!mc.warnings.empty()) s["warnings"] = mc.warnings;
     if (results != nullptr) s["results"] = *results;
     write_summary(dir, s);
   };

@@ -34,6 +34,25 @@ void write_summary(const std::string& dir, const nlohmann::json& summary) {
   if (ec) throw IoError(fmt::format("{}: cannot write: {}", final_path.string(), ec.message()));
 }
 
+nlohmann::json summary_head(const std::string& kind, const std::string& status,
+                            const std::string& message, const std::string& case_file,
+                            const std::map<std::string, std::string>& overrides,
+                            const nlohmann::json& resolved, const std::string& name,
+                            const std::map<std::string, std::string>& units, double wall_seconds) {
+  nlohmann::json s;
+  s["flapsim_version"] = version();
+  s["kind"] = kind;
+  s["status"] = status;
+  if (!message.empty()) s["message"] = message;
+  s["case_file"] = case_file;
+  s["overrides"] = overrides;  // case.yaml is the file as given; these were applied on top
+  s["case"] = resolved;
+  s["case"]["name"] = name;
+  s["units"] = units;
+  s["wall_time[s]"] = wall_seconds;
+  return s;
+}
+
 std::string version() { return FLAPSIM_VERSION; }
 
 }  // namespace flapsim::io

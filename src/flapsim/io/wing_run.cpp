@@ -20,18 +20,9 @@ nlohmann::json results_json(const wing::WingResults& r) {
 nlohmann::json wing_summary(const config::WingCase& wc, const wing::WingResults* results,
                             const std::string& status, const std::string& message,
                             double wall_seconds) {
-  nlohmann::json s;
-  s["flapsim_version"] = version();
-  s["kind"] = "wing";
-  s["status"] = status;
-  if (!message.empty()) s["message"] = message;
-  s["case_file"] = wc.file;
-  s["overrides"] = wc.overrides;  // case.yaml is the file as given; these were applied on top
-  s["case"] = wc.resolved.values;
-  s["case"]["name"] = wc.name;
-  s["units"] = wc.resolved.units;
+  nlohmann::json s = summary_head("wing", status, message, wc.file, wc.overrides,
+                                  wc.resolved.values, wc.name, wc.resolved.units, wall_seconds);
   if (!wc.warnings.empty()) s["warnings"] = wc.warnings;
-  s["wall_time[s]"] = wall_seconds;
   if (results != nullptr) s["results"] = results_json(*results);
   return s;
 }

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// Case-file sections shared by the single-wing and the vehicle cases.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "flapsim/aero/planform.hpp"
+#include "flapsim/aero/qs_coefficients.hpp"
+#include "flapsim/config/node.hpp"
+#include "flapsim/control/profile.hpp"
+#include "flapsim/integrate/driver.hpp"
+
+namespace flapsim::config {
+
+/// A path relative to the case file's folder.
+std::string resolve_path(const std::string& base_dir, const std::string& file);
+
+/// `fluid:` (medium air | water, density) -> density [kg/m^3]; the section is optional.
+double parse_fluid_density(const Node& root, const std::shared_ptr<const Source>& source,
+                           Resolved* resolved);
+
+/// Profile (type: sinusoid | fourier | table).
+control::Profile parse_profile(const Node& node, const std::string& base_dir);
+/// Planform (shape: rectangle | semi-ellipse | ellipse | bio | table).
+aero::Planform parse_planform(const Node& node, const std::string& base_dir,
+                              std::optional<double> preset_le_offset);
+/// QS coefficient overrides, CoP law and rotational form, applied on top of `c`.
+void parse_coefficients(const Node& node, aero::QsCoefficients& c);
+
+/// `time:` section: run length (end or cycles of a profile of frequency `freq`), integrator, step
+/// (default 1000 per cycle) and output spacing (default about `samples_per_cycle`). Does not call
+/// finish(): callers add their own restrictions first.
+struct TimeSpec {
+  double t_end = 0;
+  integrate::StepSettings steps;
+  std::string scheme_name;
+};
+TimeSpec parse_time(const Node& time, double freq, double samples_per_cycle);
+
+}  // namespace flapsim::config
