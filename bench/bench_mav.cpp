@@ -67,6 +67,22 @@ void BM_Mav1OneSecondFlight(benchmark::State& s) {
 }
 BENCHMARK(BM_Mav1OneSecondFlight)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The same flight with a reduced model (issue 3: the time-averaged model >= 50x faster than the
+// full one). Arguments: 0 massless-wing Model 2 (dt = 10 us), 1 time-averaged with the default
+// inner loop (100 RK4 steps per period), 2 time-averaged with 50 RK4 steps per period.
+void BM_Mav1OneSecondFlightReduced(benchmark::State& s) {
+  std::map<std::string, std::string> o = {{"time.end", "1 s"}};
+  if (s.range(0) == 0) o["dynamics.model"] = "massless-wing";
+  else o["dynamics.model"] = "time-averaged";
+  if (s.range(0) == 2) o["dynamics.inner_steps"] = "50";
+  const flapsim::config::MavCase mc = flapsim::config::load_mav_case(
+      std::string(FLAPSIM_SOURCE_DIR) + "/cases/mav/mav1_open_loop.yaml", o);
+  for (auto _ : s)
+    simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
+                    [](const FlightSample& f) { benchmark::DoNotOptimize(f.q[0]); });
+}
+BENCHMARK(BM_Mav1OneSecondFlightReduced)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 void BM_MujocoForward(benchmark::State& s) {
   const MavModel m = mav_preset("MAV_I");
   testing::MujocoMav mj(m);

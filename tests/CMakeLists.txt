@@ -24,5 +24,5 @@ add_subdirectory(cli)
 
 # Whole vehicle: checked against MuJoCo (the independent multibody engine of issue 3).
 find_package(mujoco REQUIRED CONFIG)
-flapsim_test_module(mav mav/test_multibody.cpp mav/test_flight.cpp)
+flapsim_test_module(mav mav/test_multibody.cpp mav/test_flight.cpp mav/test_reduced_models.cpp)
 target_link_libraries(flapsim_mav_tests PRIVATE mujoco::mujoco)

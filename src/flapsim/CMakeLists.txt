@@ -15,6 +15,8 @@ add_library(flapsim
   io/csv_recorder.cpp
   mav/flight_aero.cpp
   mav/flight.cpp
+  mav/massless_wing.cpp
+  mav/time_averaged.cpp
   mav/mav_model.cpp
   mav/multibody.cpp
   io/mav_run.cpp

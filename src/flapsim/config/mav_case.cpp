@@ -70,6 +70,35 @@ void parse_body_aero(const Node& n, const mav::MavModel& v, mav::BodyAero& b) {
   n.finish();
 }
 
+// Which equations move the vehicle (spec §2.9): full, massless-wing or time-averaged. Every key
+// is read whatever the model (so that --set dynamics.model=... switches a case); each applies
+// only to the models its comment names.
+void parse_dynamics(const Node& d, mav::FlightModel& fm) {
+  using mav::Reduction;
+  const std::string model = d.choice_or("model", {"full", "massless-wing", "time-averaged"}, "full");
+  fm.reduction = model == "full"            ? Reduction::kFull
+                 : model == "massless-wing" ? Reduction::kMasslessWing
+                                            : Reduction::kTimeAveraged;
+  const bool averaged = fm.reduction == Reduction::kTimeAveraged;
+  const int update = d.integer_or("wing_update", 2, 1, 3);  // massless-wing, time-averaged
+  if (averaged && update == 1)
+    d.fail("wing_update", "the time-averaged inner loop freezes the body: use Model 2 or 3");
+  fm.wing_update = static_cast<mav::WingUpdate>(update);
+  fm.averaging.wing_update = fm.wing_update;  // time-averaged only, below
+  fm.averaging.outer_periods = d.integer_or("outer_periods", 1, 1, 1000000);
+  fm.averaging.inner_steps = d.integer_or("inner_steps", 100, 1, 100000000);
+  const std::string sch = d.choice_or("inner_integrator", {"rk4", "modified-euler"}, "rk4");
+  fm.averaging.inner_scheme =
+      sch == "rk4" ? integrate::Scheme::kRk4 : integrate::Scheme::kModifiedEuler;
+  d.finish();
+  if (fm.reduction == Reduction::kFull) return;
+  if (fm.attitude == mav::Attitude::kQuaternion)
+    d.fail("model", "the massless-wing and time-averaged models use Euler or dual Euler angles "
+                    "(attitude: dual-euler)");
+  if (fm.coupling == mav::AddedMassCoupling::kLagged)
+    d.fail("model", "the massless-wing and time-averaged models need aero.added_mass: strong");
+}
+
 }  // namespace
 
 MavCase load_mav_case(const std::string& file,
@@ -201,6 +230,8 @@ MavCase load_mav_case(const std::string& file,
     fm.ground = gc;
   }
 
+  if (auto d = root.optional_child("dynamics")) parse_dynamics(*d, fm);
+
   const Node time = root.child("time");
   const TimeSpec ts = parse_time(time, fm.flap.frequency(), 100.0);  // ~100 samples per cycle
   mc.t_end = ts.t_end;
@@ -213,6 +244,18 @@ MavCase load_mav_case(const std::string& file,
        fm.controller)) {
     time.fail("integrator", "the adaptive scheme cannot switch Euler sets, renormalise the "
                             "quaternion, lag the added mass or sample a controller; use rk4");
+  }
+  if (fm.reduction == mav::Reduction::kTimeAveraged) {
+    if (!(fm.flap.frequency() > 0))
+      root.fail("dynamics", "the time-averaged model needs a periodic flapping profile");
+    const double dt_out = fm.averaging.outer_periods / fm.flap.frequency();
+    const double n = mc.t_end / dt_out;
+    if (n < 1 - 1e-9) time.fail("end", fmt::format("shorter than one outer step of the time-averaged "
+                                                   "model ({:g} s)", dt_out));
+    if (std::abs(n - std::round(n)) > 1e-6)
+      mc.warnings.push_back(fmt::format("{}: time.end = {:g} s is not a whole number of outer steps "
+                                        "({:g} s); the run ends at {:g} s", file, mc.t_end, dt_out,
+                                        std::floor(n + 1e-9) * dt_out));
   }
   time.finish();
   root.finish();

@@ -50,14 +50,20 @@ struct FullRhs {
 /// One step of the incomplete modified Euler scheme, Eq. (2.11): predictor and corrector use the
 /// load of t_n; only the structural part is re-evaluated at t_{n+1}.
 template <class System>
-void modified_euler_step(const System& sys, double t, typename System::State& y, double h) {
+void modified_euler_step(const System& sys, double t, typename System::State& y, double h,
+                         const typename System::Load& load) {
   using State = typename System::State;
-  const auto load = sys.load(t, y);
   const State k1 = sys.derivative(t, y, load);
   State ys;
   for (std::size_t i = 0; i < y.size(); ++i) ys[i] = y[i] + h * k1[i];
   const State k2 = sys.derivative(t + h, ys, load);
   for (std::size_t i = 0; i < y.size(); ++i) y[i] += 0.5 * h * (k1[i] + k2[i]);
+}
+
+/// The same with the load of t_n evaluated here.
+template <class System>
+void modified_euler_step(const System& sys, double t, typename System::State& y, double h) {
+  modified_euler_step(sys, t, y, h, sys.load(t, y));
 }
 
 /// One classic RK4 step (Boost.Odeint).

@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "flapsim/core/constants.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/mav/massless_wing.hpp"
+#include "flapsim/mav/time_averaged.hpp"
 #include "flapsim/wing/pitch_dynamics.hpp"
 
 namespace flapsim::mav {
@@ -11,6 +14,8 @@ namespace {
 
 constexpr std::array<int, 8> kReduced = {kXb, kYb, kZb, kPhiB, kThetaB, kPsiB, kTheta1, kTheta2};
 const double kSwitch = 1.0 / std::sqrt(2.0);  // |cos θ_b| below which the other set is used
+
+}  // namespace
 
 // Prescribed flap angles at t into q, q̇ (φ_1 = -φ̂_1, φ_2 = +φ̂_2, spec §0.3).
 void set_flaps(const FlapCommander& cmd, double t, FullState& s) {
@@ -23,9 +28,8 @@ void set_flaps(const FlapCommander& cmd, double t, FullState& s) {
   }
 }
 
-// h = C q̇ + ∂V/∂q − p + extra bending torque, and the total mass matrix (added mass coupled).
-void assemble(const FlightModel& fm, const FullState& s, const Kinematics& k, const FlightLoads& L,
-              const Vec10& qdd_lag, Mat10& M, Vec10& h) {
+void total_equations(const FlightModel& fm, const FullState& s, const Kinematics& k,
+                     const FlightLoads& L, const Vec10& qdd_lag, Mat10& M, Vec10& h) {
   const MavModel& m = fm.vehicle;
   h = velocity_forces(m, k) + potential_forces(m, k, s.q) - generalized_forces(k, L.loads);
   for (int i = 0; i < 2; ++i)  // (3.59): extra bending torque on the restoring side of rows 8, 10
@@ -44,6 +48,8 @@ FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics
   }
   return L;
 }
+
+namespace {
 
 // Quaternion (w, x, y, z) helpers: R_b = A(u)ᵀ with A the body-to-world rotation, and
 // ω_b = 2 Ē(u) u̇ (3.36), Ē = rows 2-4 of E (3.37).
@@ -102,7 +108,13 @@ void FlapCommander::observe(double t, const Vec3& position, const Mat3& R_b, con
   ctrl_->update(t, q, qd);
 }
 
-FlightDynamics::FlightDynamics(const FlightModel& model) : model_(model), commander_(model) {}
+FlightDynamics::FlightDynamics(const FlightModel& model)
+    : model_(model), massless_(without_wing_inertia(model.vehicle)), commander_(model) {
+  if (model.reduction == Reduction::kMasslessWing && model.coupling == AddedMassCoupling::kLagged)
+    throw Error("the massless-wing models need the strongly coupled added mass (3.54)");
+  if (model.reduction == Reduction::kMasslessWing && model.attitude == Attitude::kQuaternion)
+    throw Error("the massless-wing models use Euler or dual Euler angles, not quaternions");
+}
 
 FullState FlightDynamics::full_state(double t, const State& y) const {
   FullState s;
@@ -130,9 +142,11 @@ PrescribedFlapAccel FlightDynamics::accelerations(double t, const State& y, cons
 
 PrescribedFlapAccel FlightDynamics::accelerations(const FullState& s, const Kinematics& k,
                                                   const Load& L) const {
+  if (model_.reduction == Reduction::kMasslessWing)
+    return massless_wing_accelerations(model_, massless_, s, k, L);
   Mat10 M;
   Vec10 h;
-  assemble(model_, s, k, L, qdd_lag_, M, h);
+  total_equations(model_, s, k, L, qdd_lag_, M, h);
   return solve_prescribed_flaps(M, h, s.phi_ddot);
 }
 
@@ -219,7 +233,7 @@ PrescribedFlapAccel QuaternionFlightDynamics::accelerations(const FullState& s, 
                                                             const Load& L, const State& y) const {
   Mat10 M;
   Vec10 h;
-  assemble(model_, s, k, L, Vec10::Zero(), M, h);  // in quasi-velocities ν = P ṗ
+  total_equations(model_, s, k, L, Vec10::Zero(), M, h);  // in quasi-velocities ν = P ṗ
   // p = [r_b, u, φ_1, θ_1, φ_2, θ_2]; ν = P ṗ with P = diag(I, 2Ē(u), I), Ṗ ṗ = 0 (Ē(u̇) u̇ = 0),
   // so M_p = Pᵀ M P and h_p = Pᵀ h. Constraints Φ = [uᵀu - 1, φ_i - φ_i(t)] (spec §2.8).
   const Eigen::Vector4d u(y[3], y[4], y[5], y[6]), ud(y[12], y[13], y[14], y[15]);
@@ -305,9 +319,7 @@ FlightSample make_sample(const Dyn& dyn, const FlightModel& model, double t,
   s.q = f.q;
   s.qd = f.qd;
   s.qdd = acc.qdd;
-  const Vec3 Th = euler_angles(k.R_b);
-  s.q.segment<3>(kPhiB) = Th;
-  s.qd.segment<3>(kPhiB) = euler_rates(Th, k.omega_b);
+  set_output_attitude(s, k.R_b, k.omega_b);
   s.total = s.loads.total(acc.qdd);  // q̈ in the coordinates the loads' Jacobians use
   const auto& ctrl = dyn.commander().controller();
   for (int i = 0; i < 2; ++i) {
@@ -319,10 +331,21 @@ FlightSample make_sample(const Dyn& dyn, const FlightModel& model, double t,
 
 }  // namespace
 
+void set_output_attitude(FlightSample& s, const Mat3& R_b, const Vec3& omega_b) {
+  const Vec3 Th = euler_angles(R_b);
+  s.q.segment<3>(kPhiB) = Th;
+  s.qd.segment<3>(kPhiB) = euler_rates(Th, omega_b);
+  s.omega_b = omega_b;
+}
+
 void simulate_flight(const FlightModel& model, const Vec10& q0, const Vec10& qd0, double t_end,
                      const integrate::StepSettings& steps,
                      const std::function<void(const FlightSample&)>& sink,
                      const integrate::ProgressFn& progress) {
+  if (model.reduction == Reduction::kTimeAveraged) {
+    simulate_time_averaged(model, q0, qd0, t_end, sink, progress);
+    return;
+  }
   if (model.attitude == Attitude::kQuaternion) {
     QuaternionFlightDynamics dyn(model);
     const BodyChart c = euler_chart(q0.segment<3>(kPhiB), qd0.segment<3>(kPhiB));

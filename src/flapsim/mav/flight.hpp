@@ -32,6 +32,32 @@ enum class Attitude {
   kQuaternion,  ///< unit quaternion with the constraint-force treatment of |u| = 1 (3.36), (3.37)
 };
 
+/// Which equations move the vehicle (spec §2.9).
+enum class Reduction {
+  kFull,          ///< the reduced model (3.27) with wing inertia
+  kMasslessWing,  ///< the 6-DOF body of (3.38) with wing pitch from Model 1, 2 or 3
+  kTimeAveraged,  ///< (3.41): the massless-wing body under loads averaged over an inner loop
+};
+
+/// How a massless-wing model updates the wing pitch (spec §2.9).
+enum class WingUpdate {
+  kModel1 = 1,  ///< the wing rows of the full coupled model (3.27)
+  kModel2 = 2,  ///< (3.39): the full wing row with the body's accelerations as given
+  kModel3 = 3,  ///< (3.40): a single wing on a body at rest (body inertial effects dropped)
+};
+
+/// The two loops of the time-averaged model (Fig. 3.3c). The dissertation gives no values; the
+/// defaults are one flapping period per outer step and 100 RK4 inner steps per period, from the
+/// accuracy study in docs/theory/mav.md (the mean pitch moment is a small residual of a large
+/// oscillating one: on a fixed body 100 predictor–corrector steps of Eq. 2.11 miss it 4-fold, 50
+/// RK4 steps by 14 %, 100 by 2 %, 200 by 0.5 %).
+struct TimeAveraging {
+  int outer_periods = 1;      ///< Δt_out in flapping periods
+  int inner_steps = 100;      ///< Δt_out / Δt_in
+  integrate::Scheme inner_scheme = integrate::Scheme::kRk4;  ///< or kModifiedEuler (Eq. 2.11)
+  WingUpdate wing_update = WingUpdate::kModel2;  ///< Model 2 (frozen body) or Model 3
+};
+
 /// Leg–ground bounce (3.60): each leg tip is pushed up by k (x_0 - x) while it is below the
 /// height x_0 it had at t = 0 (the ground).
 struct GroundContact {
@@ -55,6 +81,9 @@ struct FlightModel {
   std::optional<GroundContact> ground;  ///< (3.60), jumps from the ground
   /// PID control of amplitude and bias (3.44)-(3.46); replaces `flap` when set.
   std::optional<control::FlapControllerParams> controller;
+  Reduction reduction = Reduction::kFull;
+  WingUpdate wing_update = WingUpdate::kModel2;  ///< for kMasslessWing
+  TimeAveraging averaging;                       ///< for kTimeAveraged
 };
 
 /// The commanded flap angles of both wings: the model's profile, or its controller's output.
@@ -87,8 +116,20 @@ struct FullState {
   BodyChart chart;
 };
 
+/// Writes the prescribed flap angles, rates and accelerations at t into s (φ_1 = -φ̂, φ_2 = +φ̂).
+void set_flaps(const FlapCommander& cmd, double t, FullState& s);
+
+/// The total equations at a state, M_tot q̈ + h = 0: M_tot = M (+ M_a when strongly coupled) and
+/// h = C q̇ + ∂V/∂q − p + the extra bending torque (3.59) (+ M_a q̈_lag when lagged).
+void total_equations(const FlightModel& fm, const FullState& s, const Kinematics& k,
+                     const FlightLoads& L, const Vec10& qdd_lag, Mat10& M, Vec10& h);
+
+/// Loads on the vehicle at a state: QS wings and body, buoyancy, ground contact.
+FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t);
+
 /// The reduced-model ODE as a split system (integrate/schemes.hpp): state [q_r, q̇_r], with the
 /// body attitude in Euler angles (one set, or the dual sets switching where |cos θ_b| < 1/√2).
+/// With Reduction::kMasslessWing the accelerations are those of massless_wing.hpp.
 class FlightDynamics {
  public:
   using State = std::array<double, 16>;
@@ -121,6 +162,7 @@ class FlightDynamics {
   State pack(const State& y, const Vec10& qdd) const;
 
   const FlightModel& model_;
+  MavModel massless_;  ///< the vehicle without wing inertia (massless-wing body rows)
   FlapCommander commander_;
   Vec10 qdd_lag_ = Vec10::Zero();
   bool primed_ = false;
@@ -171,7 +213,11 @@ struct FlightSample {
   ExternalLoads total;  ///< the loads with their q̈ part, for output
 };
 
-/// Integrates a flight from (q0, q̇0) (flap entries are overwritten by the profile) and streams
+/// Fills the output attitude of a sample (first Euler set and its rates) from R_b and ω_b.
+void set_output_attitude(FlightSample& s, const Mat3& R_b, const Vec3& omega_b);
+
+/// Integrates a flight from (q0, q̇0) with the model's reduction (the time-averaged model outputs
+/// once per outer step, its loads being the averages over the step's inner loop) (flap entries are overwritten by the profile) and streams
 /// samples; throws SimulationError if it diverges (samples before the failure delivered).
 void simulate_flight(const FlightModel& model, const Vec10& q0, const Vec10& qd0, double t_end,
                      const integrate::StepSettings& steps,
