@@ -95,7 +95,8 @@ TEST(Flight, EveryShippedVehicleCaseLoadsAndRunsBriefly) {
       EXPECT_TRUE(s.q.allFinite());
       ++samples;
     });
-    EXPECT_GT(samples, 10);
+    // The time-averaged model writes one sample per period (both ends included).
+    EXPECT_GT(samples, mc.model.reduction == Reduction::kTimeAveraged ? 2 : 10);
     ++count;
   }
   EXPECT_GE(count, 4);
