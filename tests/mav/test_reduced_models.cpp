@@ -290,3 +290,29 @@ TEST(TimeAveraged, BodyLoadFormEqualsTheGeneralizedForcesOfTheLoads) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+TEST(MasslessWing, WingEquationRowEqualsTheRowOfTheTotalEquations) {
+  config::MavCase mc = config::load_mav_case(
+      std::string(FLAPSIM_SOURCE_DIR) + "/cases/mav/mav2_underwater_test1.yaml");  // added mass, bending
+  const FlightDynamics::State y = test_state(mc);
+  const FlightDynamics dyn(mc.model);
+  const double t = 0.013;
+  const FullState s = dyn.full_state(t, y);
+  const Kinematics k = kinematics(mc.model.vehicle, s.q, s.qd, s.chart);
+  const FlightLoads L = dyn.load(t, y);
+  Mat10 M;
+  Vec10 h;
+  total_equations(mc.model, s, k, L, Vec10::Zero(), M, h);
+  for (int i = 0; i < 2; ++i) {
+    const WingRow row = wing_equation_row(mc.model, s, k, L, i);
+    const int r = pitch_index(i);
+    EXPECT_LT((row.M - M.row(r)).norm(), 1e-12 * M.row(r).norm());
+    EXPECT_NEAR(row.h, h[r], 1e-12 * std::abs(h[r]));
+  }
+}
+
+}  // namespace
+}  // namespace flapsim::mav

@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <optional>
 
+#include "flapsim/wing/pitch_dynamics.hpp"
+
 namespace flapsim::mav {
 
 MavModel without_wing_inertia(const MavModel& m) {
@@ -32,6 +34,23 @@ Vec10 single_wing_correction(const MavModel& m, const FullState& s, const Kinema
   Vec10 out = Vec10::Zero();
   for (int i = 0; i < 2; ++i) out[pitch_index(i)] = c_rest[pitch_index(i)] - c[pitch_index(i)];
   return out;
+}
+
+WingRow wing_equation_row(const FlightModel& fm, const FullState& s, const Kinematics& k,
+                          const FlightLoads& L, int i) {
+  const WingParams& w = fm.vehicle.wings[i];
+  const int r = pitch_index(i);
+  const Vec3 jv = k.Jv_w[i].col(r), jw = k.Jw_w[i].col(r);
+  const Vec3& om = k.omega_w[i];
+  WingRow row;
+  // Appendix A: M = Σ J_vᵀ m J_v + J_ωᵀ J J_ω and C q̇ = Σ J_vᵀ m a⁰ + J_ωᵀ (J α⁰ + ω × J ω).
+  row.M = w.mass * jv.transpose() * k.Jv_w[i] + (w.inertia * jw).transpose() * k.Jw_w[i];
+  if (fm.coupling == AddedMassCoupling::kStrong) row.M += L.added_mass.row(r);  // (3.54)
+  row.h = jv.dot(w.mass * k.a0_w[i]) + jw.dot(w.inertia * k.alpha0_w[i] + om.cross(w.inertia * om)) +
+          fm.vehicle.gravity * w.mass * jv.x() + w.hinge_stiffness * s.q[r] +  // (3.19), u = x0
+          wing::limit_torque(fm.bending, s.q[r], s.qd[r]) -                    // (3.59)
+          jw.dot(L.loads.tau_wing_i[i]);  // p of (3.20): the root force does no work on θ_i
+  return row;
 }
 
 PrescribedFlapAccel massless_wing_accelerations(const FlightModel& fm, const MavModel& massless,

@@ -30,26 +30,40 @@ FullState FrozenBodyWings::full_state(double t, const State& w) const {
 
 FrozenBodyWings::Load FrozenBodyWings::load(double t, const State& w) const {
   const FullState s = full_state(t, w);
-  const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
+  return loads(t, s, kinematics(model_.vehicle, s.q, s.qd, s.chart));
+}
+
+FrozenBodyWings::Load FrozenBodyWings::loads(double t, const FullState& s, const Kinematics& k) const {
   // Ground contact depends on the body pose alone: the outer step applies it at every stage.
   return flight_loads(model_.vehicle, model_.aero, k, s.qd, {&model_.flap, model_.flap.frequency()}, t);
 }
 
-Vec10 FrozenBodyWings::accelerations(double t, const State& w, const Load& L) const {
-  const FullState s = full_state(t, w);
-  const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
-  Mat10 M;
-  Vec10 h;
-  total_equations(model_, s, k, L, Vec10::Zero(), M, h);
+Vec10 FrozenBodyWings::accelerations(const FullState& s, const Kinematics& k, const Load& L) const {
   Vec10 qdd = Vec10::Zero();
-  if (update_ == WingUpdate::kModel3)  // (3.40): body at rest in the inertial terms
-    h += single_wing_correction(model_.vehicle, s, k);
-  else
-    qdd.head<6>() = qdd_body_.head<6>();  // (3.39): body accelerations from the last step
+  Vec10 correction = Vec10::Zero();
+  if (update_ == WingUpdate::kModel3) correction = single_wing_correction(model_.vehicle, s, k);  // (3.40)
+  else qdd.head<6>() = qdd_body_.head<6>();  // (3.39): body accelerations from the last step
   qdd[kPhi1] = s.phi_ddot[0];
   qdd[kPhi2] = s.phi_ddot[1];
-  for (int i = 0; i < 2; ++i) qdd[pitch_index(i)] = wing_pitch_acceleration(M, h, qdd, i);
+  for (int i = 0; i < 2; ++i) {
+    const int r = pitch_index(i);
+    const WingRow row = wing_equation_row(model_, s, k, L, i);
+    qdd[r] = -(row.h + correction[r] + row.M.dot(qdd)) / row.M[r];  // qdd[r] is still 0 here
+  }
   return qdd;
+}
+
+Vec10 FrozenBodyWings::accelerations(double t, const State& w, const Load& L) const {
+  const FullState s = full_state(t, w);
+  return accelerations(s, kinematics(model_.vehicle, s.q, s.qd, s.chart), L);
+}
+
+std::pair<FrozenBodyWings::Load, Vec10> FrozenBodyWings::evaluate(double t, const State& w) const {
+  const FullState s = full_state(t, w);
+  const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
+  Load L = loads(t, s, k);
+  const Vec10 qdd = accelerations(s, k, L);
+  return {std::move(L), qdd};
 }
 
 FrozenBodyWings::State FrozenBodyWings::derivative(double t, const State& w, const Load& L) const {
@@ -85,8 +99,7 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
   };
   for (int j = 0; j < steps; ++j) {
     const double t = t0 + j * h;
-    const FlightLoads L = wings.load(t, w);
-    const Vec10 qdd = wings.accelerations(t, w, L);
+    const auto [L, qdd] = wings.evaluate(t, w);
     add(t, with_wing_qdd(L, qdd), j == 0 ? 0.5 : 1.0);  // trapezoidal rule
     // The step is written out (rather than integrate::rk4_step) to reuse the first stage's load
     // and accelerations, which the average needs anyway.
@@ -101,7 +114,10 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
       const W k2 = wings.derivative(t + h, axpy(k1, h), L);
       for (int a = 0; a < 4; ++a) w[a] += 0.5 * h * (k1[a] + k2[a]);
     } else {  // classic RK4, load re-evaluated at each stage
-      const auto f = [&](double ts, const W& ws) { return wings.derivative(ts, ws, wings.load(ts, ws)); };
+      const auto f = [&](double ts, const W& ws) {
+        const Vec10 a = wings.evaluate(ts, ws).second;
+        return W{ws[2], ws[3], a[kTheta1], a[kTheta2]};
+      };
       const W k2 = f(t + 0.5 * h, axpy(k1, 0.5 * h));
       const W k3 = f(t + 0.5 * h, axpy(k2, 0.5 * h));
       const W k4 = f(t + h, axpy(k3, h));
@@ -112,8 +128,8 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
         throw SimulationError(fmt::format("the wing pitch became non-finite at t = {:.6g} s "
                                           "(inner loop of the time-averaged model)", t + h));
   }
-  const FlightLoads L_end = wings.load(t0 + span, w);
-  add(t0 + span, with_wing_qdd(L_end, wings.accelerations(t0 + span, w, L_end)), 0.5);
+  const auto [L_end, qdd_end] = wings.evaluate(t0 + span, w);
+  add(t0 + span, with_wing_qdd(L_end, qdd_end), 0.5);
   const double s = 1.0 / steps;
   avg.force_0 *= s;
   avg.moment_b *= s;

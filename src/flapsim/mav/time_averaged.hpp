@@ -14,6 +14,7 @@
 
 #include <array>
 #include <functional>
+#include <utility>
 
 #include "flapsim/mav/flight.hpp"
 
@@ -35,9 +36,14 @@ class FrozenBodyWings {
   State derivative(double t, const State& w, const Load& L) const;
   /// q̈ of the full state: body entries as given, flaps prescribed, wings from their rows.
   Vec10 accelerations(double t, const State& w, const Load& L) const;
+  /// load() and accelerations() with one evaluation of the kinematics.
+  std::pair<Load, Vec10> evaluate(double t, const State& w) const;
   const FlightModel& model() const { return model_; }
 
  private:
+  Load loads(double t, const FullState& s, const Kinematics& k) const;
+  Vec10 accelerations(const FullState& s, const Kinematics& k, const Load& L) const;
+
   const FlightModel& model_;
   const FlapCommander& cmd_;
   FullState body_;
