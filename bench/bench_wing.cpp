@@ -12,7 +12,7 @@
 #include "flapsim/io/csv_recorder.hpp"
 #include "flapsim/wing/pitch_dynamics.hpp"
 #include "flapsim/wing/simulate.hpp"
-#include "flapsim/wing/sweep.hpp"
+#include "flapsim/io/sweep.hpp"
 
 namespace {
 
@@ -79,12 +79,12 @@ BENCHMARK_CAPTURE(BM_QsLoads, elementwise, true);
 
 // A 16-case sweep (4 stiffnesses x 4 frequencies, 20 cycles each) on 1 and 2 threads.
 void BM_Sweep16(benchmark::State& state) {
-  const std::vector<wing::SweepAxis> axes = {
-      wing::parse_sweep_axis("hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad"),
-      wing::parse_sweep_axis("kinematics.flap.frequency=90 Hz,100 Hz,110 Hz,120 Hz")};
+  const std::vector<flapsim::io::SweepAxis> axes = {
+      flapsim::io::parse_sweep_axis("hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad"),
+      flapsim::io::parse_sweep_axis("kinematics.flap.frequency=90 Hz,100 Hz,110 Hz,120 Hz")};
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        wing::run_sweep(kCase, {{"time.cycles", "20"}}, axes, static_cast<int>(state.range(0))));
+        flapsim::io::run_sweep(kCase, {{"time.cycles", "20"}}, axes, static_cast<int>(state.range(0))));
 }
 BENCHMARK(BM_Sweep16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -47,6 +47,14 @@ PITCH_COMPONENTS = tuple(
 # first of them are the varied keys.
 SWEEP_RESULT_COLUMNS = {
     "mean_lift[N]", "mean_lift[mg]", "mean_power[W]", "pitch_amplitude[rad]", "status",
+    "final_x_b[m]",  # first result column of a vehicle sweep
+}
+
+# Result panels of a sweep figure: (column, factor, unit) per kind, the first being required.
+SWEEP_PANELS = {
+    "wing": [("mean_lift[mg]", 1.0, "mg"), ("mean_power[W]", 1e3, "mW")],
+    "mav": [("final_pitch_b[rad]", 180.0 / math.pi, "deg"), ("final_x_b[m]", 1e3, "mm"),
+            ("mean_wing_vertical_force_over_weight", 1.0, "")],
 }
 
 
@@ -310,17 +318,17 @@ def read_sweep(path):
     varied = header[:first_result]
     if not varied:
         raise PlotError(f"{path}: no varied columns before the result columns")
-    require_column(path, header, "mean_lift[mg]")
+    kind = "mav" if "final_x_b[m]" in header else "wing"
+    panels = [p for p in SWEEP_PANELS[kind] if p[0] in header]
+    require_column(path, header, SWEEP_PANELS[kind][0][0])
     if "status" in header:
         status = header.index("status")
         rows = [(line, fields) for line, fields in rows
                 if fields[status].strip() == "ok"]
         if not rows:
             raise PlotError(f"{path}: no row with status ok")
-    wanted = [*varied, "mean_lift[mg]"]
-    if "mean_power[W]" in header:
-        wanted.append("mean_power[W]")
-    return varied, numeric_columns(path, header, rows, wanted)
+    wanted = [*varied, *(p[0] for p in panels)]
+    return varied, numeric_columns(path, header, rows, wanted), panels
 
 
 # ------------------------------------------------------------------ plots ---
@@ -362,18 +370,16 @@ def sweep_groups(varied, data):
     """Yield (label, row indices sorted by the first varied column) for each
     distinct combination of the other varied columns."""
     groups = {}
-    for i, key in enumerate(zip(*(data[c] for c in varied[1:]))):
-        groups.setdefault(key, []).append(i)
     x = data[varied[0]]
+    others = [data[c] for c in varied[1:]]
+    for i in range(len(x)):  # (with one varied column every row is in the one group ())
+        groups.setdefault(tuple(col[i] for col in others), []).append(i)
     for key in sorted(groups):
         label = ", ".join(f"{v:g}" for v in key)
         yield label, sorted(groups[key], key=lambda i: x[i])
 
 
-def sweep_figure(varied, data):
-    results = [("mean_lift[mg]", 1.0, "mg")]
-    if "mean_power[W]" in data:
-        results.append(("mean_power[W]", DISPLAY_UNITS["W"][0], "mW"))
+def sweep_figure(varied, data, results):
     fig, axes = plt.subplots(len(results), 1, sharex=True, squeeze=False,
                              figsize=(9.0, 1.0 + 3.0 * len(results)))
     x = data[varied[0]]

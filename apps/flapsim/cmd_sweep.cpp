@@ -8,12 +8,12 @@
 
 #include "cli_common.hpp"
 #include "flapsim/core/error.hpp"
-#include "flapsim/wing/sweep.hpp"
+#include "flapsim/io/sweep.hpp"
 
 namespace flapsim::cli {
 
 void register_sweep(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "Parameter grid of single-wing runs, in parallel");
+  auto* cmd = app.add_subcommand("sweep", "Parameter grid of wing or vehicle runs, in parallel");
   struct Opts {
     std::string case_file;
     std::vector<std::string> vary;
@@ -30,18 +30,18 @@ void register_sweep(CLI::App& app) {
   cmd->add_flag("--runs", opts->keep_runs, "Also write one run directory per cell");
   opts->common.add_to(*cmd, "Output directory (default: runs/sweep-<case stem>)");
   cmd->callback([opts] {
-    std::vector<wing::SweepAxis> axes;
-    for (const auto& v : opts->vary) axes.push_back(wing::parse_sweep_axis(v));
+    std::vector<io::SweepAxis> axes;
+    for (const auto& v : opts->vary) axes.push_back(io::parse_sweep_axis(v));
     const auto base = opts->common.overrides();
     const std::string stem = std::filesystem::path(opts->case_file).stem().string();
     const std::string dir = opts->common.out.empty() ? "runs/sweep-" + stem : opts->common.out;
     const int jobs = opts->jobs > 0 ? opts->jobs
                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::vector<std::string> units;
-    for (const auto& a : axes) units.push_back(wing::sweep_unit(opts->case_file, a.key, base));
+    for (const auto& a : axes) units.push_back(io::sweep_unit(opts->case_file, a, base));
     const auto cells =
-        wing::run_sweep(opts->case_file, base, axes, jobs, opts->keep_runs ? dir + "/runs" : "");
-    wing::write_sweep_tables(dir, opts->case_file, axes, cells, units);
+        io::run_sweep(opts->case_file, base, axes, jobs, opts->keep_runs ? dir + "/runs" : "");
+    io::write_sweep_tables(dir, opts->case_file, axes, cells, units);
     int failed = 0;
     for (const auto& c : cells) failed += c.status != "ok";
     if (!opts->common.quiet)

@@ -2,12 +2,14 @@
 # Phi_0 = pi/3, pitch-limit parameters of Table 3.4, QS parameters "Tables 3.1 and 3.3" as printed
 # (wing set presumably P11, body P12; spec: ambiguous). Reported (qualitative):
 #  (a) added-mass correction alpha_a 0.63 vs 1.00: small effect in air:
-#        --set aero.wing.alpha_a=1.0
+#        flapsim sweep cases/mav/mav2_air_sensitivity.yaml --vary aero.wing.alpha_a=0.63,1.0
 #  (b) with/without the ground model (3.60): initial response differs strongly, later x_b and
 #      pitch trends similar: this file has the ground model; drop it with a copy without `ground:`
 #  (c) hinge stiffness 1.8, 3.0, 4.0, 6.0 uN*m/rad without collision and ground models: one of them
 #      climbs highest (the value is lost in print):
-#        --set vehicle.hinge_stiffness="3.0 uN*m/rad" (and remove hinge_limit and ground)
+#        flapsim sweep cases/mav/mav2_air_sensitivity.yaml \
+#          --vary vehicle.hinge_stiffness="1.8 uN*m/rad,3 uN*m/rad,4 uN*m/rad,6 uN*m/rad"
+#        (on a copy without hinge_limit and ground)
 # Leg tips as in mav2_jump.yaml (not reported).
 name: mav2-air-sensitivity
 vehicle:

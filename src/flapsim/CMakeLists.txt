@@ -25,7 +25,7 @@ add_library(flapsim
   wing/analytic.cpp
   wing/pitch_dynamics.cpp
   wing/simulate.cpp
-  wing/sweep.cpp
+  io/sweep.cpp
   wing/wing_sample.cpp
 )
 target_include_directories(flapsim PUBLIC ${PROJECT_SOURCE_DIR}/src)

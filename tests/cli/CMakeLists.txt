@@ -127,6 +127,16 @@ flapsim_cli_test(mav_diverging_run_keeps_rows_and_failed_summary 1 [[non-finite|
   --check [[grep -q '"status": "failed"' @TMP@/out/summary.json]]
   --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]
   -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav2_underwater_test1.yaml --set aero.added_mass=lagged --set time.end=0.3s --quiet --out @TMP@/out)
+flapsim_cli_test(mav_sweep_writes_table_and_plots 0 [[^$]]
+  --check [[head -n 1 @TMP@/out/sweep.csv | grep -q '^vehicle\.hinge_stiffness\[N\*m/rad\],final_x_b\[m\]']]
+  --check [[test "$(grep -c ',ok$' @TMP@/out/sweep.csv)" -eq 2]]
+  --check [[grep -q '^| 1uN\*m/rad |' @TMP@/out/sweep.md]]
+  --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/sweep.png"
+  -- ${FLAPSIM} sweep ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --vary vehicle.hinge_stiffness=1uN*m/rad,2uN*m/rad --set time.end=0.01s --quiet --out @TMP@/out)
+flapsim_cli_test(mav_time_averaged_run_writes_one_row_per_period 0 [[^$]]
+  --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -eq 6]]
+  --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_time_averaged.yaml --set time.end=0.04s --quiet --out @TMP@/out)
 flapsim_cli_test(mav_plot_writes_path_and_animation 0 [[^$]]
   --pre "${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set time.end=0.02s --quiet --out @TMP@/run"
   --check [[test -s @TMP@/run/plots/path.png && test -s @TMP@/run/plots/flight.gif && test -s @TMP@/run/plots/body_attitude.png]]

@@ -65,6 +65,39 @@ void flight_values(const FlightSample& s, bool controlled, std::vector<double>& 
     }
 }
 
+void FlightStatistics::add(const FlightSample& s) {
+  max_pitch_ = std::max(max_pitch_, std::abs(s.q[kThetaB]));
+  const double power = s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2];
+  const double fx = s.total.f_wing_0[0].x() + s.total.f_wing_0[1].x();
+  if (first_) t0_ = s.t;
+  else {
+    work_ += 0.5 * (s.t - last_.t) * (power + prev_power_);
+    impulse_ += 0.5 * (s.t - last_.t) * (fx + prev_fx_);
+  }
+  first_ = false;
+  prev_power_ = power;
+  prev_fx_ = fx;
+  last_ = s;
+}
+
+std::map<std::string, double> FlightStatistics::finish() const {
+  std::map<std::string, double> r;
+  const double span = last_.t - t0_;
+  r["final_x_b[m]"] = last_.q[kXb];
+  r["final_y_b[m]"] = last_.q[kYb];
+  r["final_z_b[m]"] = last_.q[kZb];
+  r["final_pitch_b[rad]"] = last_.q[kThetaB];
+  r["max_abs_pitch_b[rad]"] = max_pitch_;
+  if (span > 0) {
+    r["mean_drive_power[W]"] = work_ / span;
+    r["mean_wing_vertical_force[N]"] = impulse_ / span;
+    const double weight =
+        (vehicle_.body.mass + vehicle_.wings[0].mass + vehicle_.wings[1].mass) * vehicle_.gravity;
+    if (weight > 0) r["mean_wing_vertical_force_over_weight"] = impulse_ / span / weight;
+  }
+  return r;
+}
+
 std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std::string& dir,
                                            const integrate::ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -81,10 +114,7 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
   };
   prepare_run_directory(dir, mc.file);
   summary("running", "", nullptr);
-  std::map<std::string, double> r;
-  double max_pitch = 0, work = 0, prev_power = 0, prev_t = 0, vert_impulse = 0;
-  FlightSample last;
-  bool first = true;
+  FlightStatistics stats(mc.model.vehicle);
   {
     const bool controlled = mc.model.controller.has_value();
     CsvRecorder csv(dir + "/timeseries.csv", flight_columns(controlled));
@@ -95,18 +125,7 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
           [&](const FlightSample& s) {
             flight_values(s, controlled, row);
             csv.write(row);
-            max_pitch = std::max(max_pitch, std::abs(s.q[kThetaB]));
-            const double power = s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2];
-            const double fz = s.total.f_wing_0[0].x() + s.total.f_wing_0[1].x();
-            if (!first) {
-              work += 0.5 * (s.t - prev_t) * (power + prev_power);
-              vert_impulse += 0.5 * (s.t - prev_t) *
-                              (fz + last.total.f_wing_0[0].x() + last.total.f_wing_0[1].x());
-            }
-            first = false;
-            prev_power = power;
-            prev_t = s.t;
-            last = s;
+            stats.add(s);
           },
           progress);
     } catch (const Error& e) {
@@ -115,16 +134,7 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
       throw;
     }
   }
-  r["final_x_b[m]"] = last.q[kXb];
-  r["final_y_b[m]"] = last.q[kYb];
-  r["final_z_b[m]"] = last.q[kZb];
-  r["final_pitch_b[rad]"] = last.q[kThetaB];
-  r["max_abs_pitch_b[rad]"] = max_pitch;
-  r["mean_drive_power[W]"] = work / mc.t_end;
-  r["mean_wing_vertical_force[N]"] = vert_impulse / mc.t_end;
-  const double weight = (mc.model.vehicle.body.mass + mc.model.vehicle.wings[0].mass +
-                         mc.model.vehicle.wings[1].mass) * mc.model.vehicle.gravity;
-  r["mean_wing_vertical_force_over_weight"] = vert_impulse / mc.t_end / weight;
+  const std::map<std::string, double> r = stats.finish();
   summary("ok", "", &r);
   return r;
 }

@@ -16,6 +16,22 @@ std::vector<std::string> flight_columns(bool controlled);
 /// Values of a sample in the order of flight_columns(controlled).
 void flight_values(const mav::FlightSample& s, bool controlled, std::vector<double>& out);
 
+/// The summary results of a flight, accumulated sample by sample (trapezoidal time integrals):
+/// final position and pitch, maximum |pitch|, mean drive power, mean wing vertical force and its
+/// ratio to the weight.
+class FlightStatistics {
+ public:
+  explicit FlightStatistics(const mav::MavModel& vehicle) : vehicle_(vehicle) {}
+  void add(const mav::FlightSample& s);
+  std::map<std::string, double> finish() const;
+
+ private:
+  const mav::MavModel& vehicle_;
+  bool first_ = true;
+  double t0_ = 0, max_pitch_ = 0, work_ = 0, impulse_ = 0, prev_power_ = 0, prev_fx_ = 0;
+  mav::FlightSample last_;
+};
+
 /// Simulates the case, streaming into `dir`; a diverging run leaves its samples and a "failed"
 /// summary before the SimulationError propagates.
 std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std::string& dir,
