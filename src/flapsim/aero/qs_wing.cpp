@@ -1,6 +1,7 @@
 #include "flapsim/aero/qs_wing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "flapsim/core/constants.hpp"
@@ -38,17 +39,12 @@ struct Incidence {
   double rot_factor = 1;  // 1 or sin 2α (corrected rotational form)
 };
 
-Incidence incidence(const QsCoefficients& c, double vx, double vz, double speed) {
+// From the cosine, sine and angle of attack α ∈ [0, π] (Eq. 2.15).
+Incidence incidence(const QsCoefficients& c, double cos_a, double sin_a, double alpha) {
   Incidence in;
-  if (speed > 0) {
-    // Eq. (2.15): α = angle between v_n and e_x, in [0, π].
-    in.cos_a = std::clamp(vx / speed, -1.0, 1.0);
-    in.sin_a = std::abs(vz) / speed;
-    in.alpha = std::atan2(in.sin_a, in.cos_a);
-  } else {
-    in.cos_a = 0;
-    in.sin_a = 1;
-  }
+  in.cos_a = cos_a;
+  in.sin_a = sin_a;
+  in.alpha = alpha;
   const LiftDrag ld = lift_drag_coefficients(c, in.cos_a, in.sin_a);
   in.CN = ld.CL * in.cos_a + ld.CD * in.sin_a;
   in.x_cp = centre_of_pressure(c.cop, in.alpha);
@@ -56,7 +52,43 @@ Incidence incidence(const QsCoefficients& c, double vx, double vz, double speed)
   return in;
 }
 
+// From the normal-plane velocity (vx, vz) and its magnitude; at rest α = π/2.
+Incidence incidence_of_velocity(const QsCoefficients& c, double vx, double vz, double speed) {
+  if (!(speed > 0)) return incidence(c, 0.0, 1.0, 0.5 * pi);
+  const double ca = std::clamp(vx / speed, -1.0, 1.0), sa = std::abs(vz) / speed;
+  return incidence(c, ca, sa, std::atan2(sa, ca));
+}
+
 double sgn(double x) { return (x > 0) - (x < 0); }
+
+}  // namespace
+
+// glibc's libmvec has vector atan2 (SSE2, AVX, AVX2, AVX-512 variants, max error 4 ulp), but
+// math.h declares them only under -ffast-math; this declaration lets the `omp simd` loop below
+// use them without it. atan2 per strip was a quarter of a free-flight RHS (docs/performance.md).
+extern "C" double atan2(double, double) noexcept __attribute__((__simd__("notinbranch")));
+
+namespace {
+
+// Speeds |v_n| and the cosine, sine and angle of attack (Eq. 2.15) of strips [i0, i0 + m) for
+// the normal-plane velocity v(r) = (vx0 - r ωz, vz0 + r ωx). Cloned for AVX2, where libmvec's
+// atan2 is 4-wide (the baseline clone's 2-wide one loops over the scalar function). At rest the
+// division is by 1e-300 (v = 0 exactly, so the cosine and sine come out 0; the caller fixes α).
+__attribute__((target_clones("avx2,fma", "default")))
+void strip_incidence(const double* __restrict r, int m, double vx0, double vz0, double wz, double wx,
+                     double* __restrict speed, double* __restrict cos_a, double* __restrict sin_a,
+                     double* __restrict alpha) {
+#pragma omp simd
+  for (int j = 0; j < m; ++j) {
+    const double vx = vx0 - r[j] * wz, vz = vz0 + r[j] * wx;
+    const double s = std::sqrt(vx * vx + vz * vz);  // no overflow risk: |v| << 1e150
+    const double inv = 1.0 / (s + 1e-300);          // = 1/s to the last bit for s > 1e-284
+    speed[j] = s;
+    cos_a[j] = vx * inv;
+    sin_a[j] = std::abs(vz) * inv;
+    alpha[j] = atan2(sin_a[j], cos_a[j]);
+  }
+}
 
 }  // namespace
 
@@ -73,15 +105,24 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
   const double wd = std::isnan(w.damping_rate) ? wy : w.damping_rate;
   const double rot2 = -0.5 * rho * c.C_rd * wd * std::abs(wd);
   QsLoads L;
-  const int ref = std::min(e.size() - 1, static_cast<int>(0.7 * e.size()));
-  for (int i = 0; i < e.size(); ++i) {
-    const double r = e.r[i], dr = e.dr[i], ch = e.chord[i], dh = e.d_h[i], xd = e.x_d[i];
-    // Eq. (2.14): velocity of the pitch-axis point ω×[0,r,0] + v_root, spanwise part dropped.
-    const double vx = w.v_root_w.x() - r * om.z();
-    const double vz = w.v_root_w.z() + r * om.x();
-    const double speed = std::sqrt(vx * vx + vz * vz);  // no overflow risk: |v| << 1e150
-    const Incidence in = incidence(c, vx, vz, speed);
-    if (i == ref) L.alpha = in.alpha;
+  const int n = e.size();
+  const int ref = std::min(n - 1, static_cast<int>(0.7 * n));
+  // Eq. (2.14): velocity of the pitch-axis point ω×[0,r,0] + v_root, spanwise part dropped; the
+  // incidence of a chunk of strips first (vectorised), then their loads.
+  constexpr int kChunk = 64;
+  std::array<double, kChunk> sp, ca, sa, al;
+  for (int i0 = 0; i0 < n; i0 += kChunk) {
+    const int m = std::min(kChunk, n - i0);
+    strip_incidence(e.r.data() + i0, m, w.v_root_w.x(), w.v_root_w.z(), om.z(), om.x(), sp.data(),
+                    ca.data(), sa.data(), al.data());
+    for (int j = 0; j < m; ++j) {
+      const int i = i0 + j;
+      const double r = e.r[i], dr = e.dr[i], ch = e.chord[i], dh = e.d_h[i], xd = e.x_d[i];
+      const double vz = w.v_root_w.z() + r * om.x();
+      const double speed = sp[j];
+      const Incidence in = speed > 0 ? incidence(c, std::clamp(ca[j], -1.0, 1.0), sa[j], al[j])
+                                     : incidence(c, 0.0, 1.0, 0.5 * pi);  // at rest: α = π/2
+      if (i == ref) L.alpha = in.alpha;
     const double f_tr = -sgn(vz) * in.CN * 0.5 * rho * speed * speed * ch * dr;     // (2.13a)
     const double f_r1 = -c.C_rot * rho * speed * wy * ch * ch * in.rot_factor * dr;  // (2.13b)
     const double f_r2 = rot2 * e.i1[i] * dr;                                          // (2.13c)
@@ -95,7 +136,8 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
       L.moment_w[k].x() += c.C_nc * r * f[k];  // Eq. (2.19a), right wing (σ = +1, Chapter 2)
       L.moment_w[k].y() += arm_py[k] * f[k];
     }
-    L.moment_w[kRot2].y() += rot2 * e.i2[i] * dr;
+      L.moment_w[kRot2].y() += rot2 * e.i2[i] * dr;
+    }
   }
   return L;
 }
@@ -110,7 +152,7 @@ QsLoads qs_loads_uniform(const BladeElements& e, const QsModel& m, const WingMot
   // v_n(r) = r [-ωz, ωx]: one direction for all strips, magnitude r Ω.
   const double ux = -om.z(), uz = om.x();
   const double Omega = std::sqrt(ux * ux + uz * uz);
-  const Incidence in = incidence(c, ux, uz, Omega);
+  const Incidence in = incidence_of_velocity(c, ux, uz, Omega);
   QsLoads L;
   L.alpha = in.alpha;
 
