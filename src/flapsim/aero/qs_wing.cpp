@@ -6,6 +6,11 @@
 
 #include "flapsim/core/constants.hpp"
 
+// glibc's libmvec has vector atan2 (SSE2, AVX, AVX2, AVX-512 variants, max error 4 ulp), but
+// math.h declares them only under -ffast-math; this declaration lets the `omp simd` loop below
+// use them without it. atan2 per strip was a quarter of a free-flight RHS (docs/performance.md).
+extern "C" double atan2(double, double) noexcept __attribute__((__simd__("notinbranch")));
+
 namespace flapsim::aero {
 
 using constants::pi;
@@ -63,30 +68,50 @@ double sgn(double x) { return (x > 0) - (x < 0); }
 
 }  // namespace
 
-// glibc's libmvec has vector atan2 (SSE2, AVX, AVX2, AVX-512 variants, max error 4 ulp), but
-// math.h declares them only under -ffast-math; this declaration lets the `omp simd` loop below
-// use them without it. atan2 per strip was a quarter of a free-flight RHS (docs/performance.md).
-extern "C" double atan2(double, double) noexcept __attribute__((__simd__("notinbranch")));
 
 namespace {
 
-// Speeds |v_n| and the cosine, sine and angle of attack (Eq. 2.15) of strips [i0, i0 + m) for
-// the normal-plane velocity v(r) = (vx0 - r ωz, vz0 + r ωx). Cloned for AVX2, where libmvec's
-// atan2 is 4-wide (the baseline clone's 2-wide one loops over the scalar function). At rest the
-// division is by 1e-300 (v = 0 exactly, so the cosine and sine come out 0; the caller fixes α).
+// Per-wing constants of the strip loop.
+struct StripConstants {
+  double vx0, vz0, wz, wx, wy;  // normal-plane root velocity, angular velocity (Eq. 2.14)
+  double acc0, acc_r, acc_xd;   // added-mass acceleration terms (Eq. 2.18)
+  double rot2;                  // (2.13c) factor
+  double rho;
+  double cd_mean, cd_amp, cl1, cl2, cl3;  // (2.16b), (2.17)
+  double cop0, cop1;            // x_cp = cop0 + cop1 α (Eqs. 2.20, 2.21, or 1/4)
+  double sin2_rot;              // 1: rotational force × sin 2α (corrected form), 0: standard
+  double C_rot, C_add, C_nc, x_rot;
+};
+
+// The α-dependent part of the strips [0, m): translational and rotational-circulation forces
+// (2.13a,b) and the translational force's arm about the pitch axis (x_cp c - d_h, Eq. 2.19b).
+// One `omp simd` loop cloned for AVX2: the angle of attack needs atan2 per strip, which glibc's
+// libmvec gives 4-wide there (the baseline clone's 2-wide variant loops over the scalar one).
 __attribute__((target_clones("avx2,fma", "default")))
-void strip_incidence(const double* __restrict r, int m, double vx0, double vz0, double wz, double wx,
-                     double* __restrict speed, double* __restrict cos_a, double* __restrict sin_a,
-                     double* __restrict alpha) {
+void strip_forces(const StripConstants& k, int m, const double* __restrict r,
+                  const double* __restrict dr, const double* __restrict chord,
+                  const double* __restrict d_h, double* __restrict f_tr, double* __restrict f_r1,
+                  double* __restrict arm_tr) {
 #pragma omp simd
-  for (int j = 0; j < m; ++j) {
-    const double vx = vx0 - r[j] * wz, vz = vz0 + r[j] * wx;
-    const double s = std::sqrt(vx * vx + vz * vz);  // no overflow risk: |v| << 1e150
-    const double inv = 1.0 / (s + 1e-300);          // = 1/s to the last bit for s > 1e-284
-    speed[j] = s;
-    cos_a[j] = vx * inv;
-    sin_a[j] = std::abs(vz) * inv;
-    alpha[j] = atan2(sin_a[j], cos_a[j]);
+  for (int i = 0; i < m; ++i) {
+    const double vx = k.vx0 - r[i] * k.wz, vz = k.vz0 + r[i] * k.wx;
+    const double speed = std::sqrt(vx * vx + vz * vz);  // no overflow risk: |v| << 1e150
+    const double inv = 1.0 / (speed + 1e-300);          // = 1/speed to the last bit unless ~0
+    // Eq. (2.15): α ∈ [0, π] between v_n and e_x; at rest (v = 0, so ca = 0) sa = 1 and α = π/2.
+    // Written without branches, which would stop the vectorisation.
+    const double ca = vx * inv, sa = std::abs(vz) * inv + static_cast<double>(speed == 0);
+    const double alpha = atan2(sa, ca);
+    const double sin2a = 2 * sa * ca, cos2a = ca * ca - sa * sa;
+    const double CD = k.cd_mean - k.cd_amp * cos2a;               // (2.16b)
+    const double CL = sin2a * (k.cl1 + k.cl2 * ca + k.cl3 * sa);  // (2.17)
+    const double CN = CL * ca + CD * sa;
+    const double rot_factor = 1 + k.sin2_rot * (sin2a - 1);
+    const double ch = chord[i];
+    // sgn(v_z); at v_z = 0 the normal coefficient is 0 (sin α = 0), so the sign of ±1 is moot.
+    const double sgn_vz = std::copysign(1.0, vz);
+    f_tr[i] = -sgn_vz * CN * 0.5 * k.rho * speed * speed * ch * dr[i];          // (2.13a)
+    f_r1[i] = -k.C_rot * k.rho * speed * k.wy * ch * ch * rot_factor * dr[i];   // (2.13b)
+    arm_tr[i] = (k.cop0 + k.cop1 * alpha) * ch - d_h[i];
   }
 }
 
@@ -94,51 +119,66 @@ void strip_incidence(const double* __restrict r, int m, double vx0, double vz0, 
 
 QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const WingMotion& w) {
   const QsCoefficients& c = m.coefficients;
-  const double rho = m.density;
   const Vec3& om = w.omega_w;
   const Vec3& omd = w.omega_dot_w;
   const double wy = om.y();  // pitch rate about the span axis
+  const double wd = std::isnan(w.damping_rate) ? wy : w.damping_rate;
+  StripConstants k{};
+  // Eq. (2.14): velocity of the pitch-axis point ω×[0,r,0] + v_root, spanwise part dropped.
+  k.vx0 = w.v_root_w.x();
+  k.vz0 = w.v_root_w.z();
+  k.wz = om.z();
+  k.wx = om.x();
+  k.wy = wy;
   // Added-mass acceleration of a section point p = [-x_d, r, 0]: a_root + ω̇×p + ω×(ω×p), z part
   // (Eq. 2.18 generalised): a_z = a0_z + r (ω̇x + ωz ωy) + x_d (ω̇y - ωz ωx).
-  const double acc_r = omd.x() + om.z() * om.y();
-  const double acc_xd = omd.y() - om.z() * om.x();
-  const double wd = std::isnan(w.damping_rate) ? wy : w.damping_rate;
-  const double rot2 = -0.5 * rho * c.C_rd * wd * std::abs(wd);
+  k.acc0 = w.a_root_w.z();
+  k.acc_r = omd.x() + om.z() * om.y();
+  k.acc_xd = omd.y() - om.z() * om.x();
+  k.rho = m.density;
+  k.rot2 = -0.5 * m.density * c.C_rd * wd * std::abs(wd);
+  k.cd_mean = 0.5 * (c.CD_max + c.CD0);
+  k.cd_amp = 0.5 * (c.CD_max - c.CD0);
+  k.cl1 = c.CL1;
+  k.cl2 = c.CL2;
+  k.cl3 = c.CL3;
+  // x_cp linear in α: the centre_of_pressure() laws.
+  k.cop0 = centre_of_pressure(c.cop, 0.0);
+  k.cop1 = centre_of_pressure(c.cop, 1.0) - k.cop0;
+  k.sin2_rot = c.rotational == RotationalForm::kSin2Alpha ? 1.0 : 0.0;
+  k.C_rot = c.C_rot;
+  k.C_add = c.C_add;
+  k.C_nc = c.C_nc;
+  k.x_rot = c.x_rot;
   QsLoads L;
-  const int n = e.size();
-  const int ref = std::min(n - 1, static_cast<int>(0.7 * n));
-  // Eq. (2.14): velocity of the pitch-axis point ω×[0,r,0] + v_root, spanwise part dropped; the
-  // incidence of a chunk of strips first (vectorised), then their loads.
   constexpr int kChunk = 64;
-  std::array<double, kChunk> sp, ca, sa, al;
-  for (int i0 = 0; i0 < n; i0 += kChunk) {
-    const int m = std::min(kChunk, n - i0);
-    strip_incidence(e.r.data() + i0, m, w.v_root_w.x(), w.v_root_w.z(), om.z(), om.x(), sp.data(),
-                    ca.data(), sa.data(), al.data());
+  std::array<double, kChunk> f_tr, f_r1, arm_tr;
+  for (int i0 = 0; i0 < e.size(); i0 += kChunk) {
+    const int m = std::min(kChunk, e.size() - i0);
+    strip_forces(k, m, e.r.data() + i0, e.dr.data() + i0, e.chord.data() + i0, e.d_h.data() + i0,
+                 f_tr.data(), f_r1.data(), arm_tr.data());
     for (int j = 0; j < m; ++j) {
       const int i = i0 + j;
-      const double r = e.r[i], dr = e.dr[i], ch = e.chord[i], dh = e.d_h[i], xd = e.x_d[i];
-      const double vz = w.v_root_w.z() + r * om.x();
-      const double speed = sp[j];
-      const Incidence in = speed > 0 ? incidence(c, std::clamp(ca[j], -1.0, 1.0), sa[j], al[j])
-                                     : incidence(c, 0.0, 1.0, 0.5 * pi);  // at rest: α = π/2
-      if (i == ref) L.alpha = in.alpha;
-    const double f_tr = -sgn(vz) * in.CN * 0.5 * rho * speed * speed * ch * dr;     // (2.13a)
-    const double f_r1 = -c.C_rot * rho * speed * wy * ch * ch * in.rot_factor * dr;  // (2.13b)
-    const double f_r2 = rot2 * e.i1[i] * dr;                                          // (2.13c)
-    const double a_n = w.a_root_w.z() + r * acc_r + xd * acc_xd;                      // (2.18)
-    const double f_ad = -c.C_add * 0.25 * pi * rho * ch * ch * dr * a_n;              // (2.13d)
-    const double f[4] = {f_tr, f_r1, f_r2, f_ad};
-    // Eq. (2.19b): arms of each component about the pitch axis.
-    const double arm_py[4] = {in.x_cp * ch - dh, c.x_rot * ch - dh, 0.0, xd};
-    for (int k = 0; k < kComponents; ++k) {
-      L.force[k] += f[k];
-      L.moment_w[k].x() += c.C_nc * r * f[k];  // Eq. (2.19a), right wing (σ = +1, Chapter 2)
-      L.moment_w[k].y() += arm_py[k] * f[k];
-    }
-      L.moment_w[kRot2].y() += rot2 * e.i2[i] * dr;
+      const double ch = e.chord[i], w = e.dr[i];
+      const double f_r2 = k.rot2 * e.i1[i] * w;                                     // (2.13c)
+      const double a_n = k.acc0 + e.r[i] * k.acc_r + e.x_d[i] * k.acc_xd;          // (2.18)
+      const double f_ad = -c.C_add * 0.25 * pi * k.rho * ch * ch * w * a_n;        // (2.13d)
+      const double f[4] = {f_tr[j], f_r1[j], f_r2, f_ad};
+      // Eq. (2.19b): arms of each component about the pitch axis.
+      const double arm_py[4] = {arm_tr[j], c.x_rot * ch - e.d_h[i], 0.0, e.x_d[i]};
+      for (int q = 0; q < kComponents; ++q) {
+        L.force[q] += f[q];
+        L.moment_w[q].x() += c.C_nc * e.r[i] * f[q];  // Eq. (2.19a), right wing (σ = +1, Ch. 2)
+        L.moment_w[q].y() += arm_py[q] * f[q];
+      }
+      L.moment_w[kRot2].y() += k.rot2 * e.i2[i] * w;
     }
   }
+  // The reported angle of attack: that of the strip at 70 % of the strips.
+  const int ref = std::min(e.size() - 1, static_cast<int>(0.7 * e.size()));
+  const double r = e.r[ref];
+  L.alpha = incidence_of_velocity(c, k.vx0 - r * k.wz, k.vz0 + r * k.wx,
+                                  std::hypot(k.vx0 - r * k.wz, k.vz0 + r * k.wx)).alpha;
   return L;
 }
 
