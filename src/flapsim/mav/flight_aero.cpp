@@ -38,7 +38,7 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   // B = row x and C = row y of J_ω (the q̈ part of (2.18) generalised); its force acts with the
   // QS moment arms (C_nc σ r, x_d), so M_a = k Σ c² dr (A + C_nc σ r B + x_d C)ᵀ(α_a A + σ r B + x_d C).
   using Row = Eigen::Matrix<double, 1, 10>;
-  const Row A = (W * k.Jv_root[i]).row(2);
+  const Row A = W.row(2) * k.Jv_root[i];
   const Row B = sigma * k.Jw_w[i].row(0);
   const Row C = k.Jw_w[i].row(1);
   const auto& s = a.wing_elements[i].sums;
@@ -50,14 +50,21 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   out.wing_force_qdd[i] = W.transpose().col(2) * f_row;
   out.wing_moment_qdd[i].row(0) = -kk * cn * sigma * (s.r_c2 * Aa + s.r2_c2 * B + s.r_xd_c2 * C);
   out.wing_moment_qdd[i].row(1) = -kk * (s.xd_c2 * Aa + s.r_xd_c2 * B + s.xd2_c2 * C);
-  // M_a = k Lᵀ S R with L = [A; C_nc B; C], R = [α_a A; B; C] and S the span sums.
-  Eigen::Matrix<double, 3, 10> Lm, Rm;
-  Lm << A, cn * B, C;
-  Rm << Aa, B, C;
+  // M_a = k Lᵀ S R with L = [A; C_nc B; C], R = [α_a A; B; C] and S the span sums, on the 8
+  // coordinates wing i's Jacobians depend on (the body's and its own flap and pitch).
+  const std::array<int, 8> cols = {0, 1, 2, 3, 4, 5, flap_index(i), pitch_index(i)};
+  Eigen::Matrix<double, 3, 8> Lm, Rm;
+  for (int c = 0; c < 8; ++c) {
+    const int j = cols[c];
+    Lm.col(c) << A[j], cn * B[j], C[j];
+    Rm.col(c) << Aa[j], B[j], C[j];
+  }
   Mat3 S;
   S << s.c2, s.r_c2, s.xd_c2, s.r_c2, s.r2_c2, s.r_xd_c2, s.xd_c2, s.r_xd_c2, s.xd2_c2;
-  const Eigen::Matrix<double, 3, 10> SR = kk * S * Rm;
-  out.added_mass.noalias() += Lm.transpose().lazyProduct(SR);
+  const Eigen::Matrix<double, 3, 8> SR = kk * S * Rm;
+  const Eigen::Matrix<double, 8, 8> Ma = Lm.transpose().lazyProduct(SR);
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b) out.added_mass(cols[a], cols[b]) += Ma(a, b);
 }
 
 void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,

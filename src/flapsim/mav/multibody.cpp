@@ -90,16 +90,33 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const 
   return k;
 }
 
+namespace {
+
+// The coordinates a wing's Jacobians can depend on: the body's six and its own flap and pitch.
+constexpr std::array<std::array<int, 8>, 2> kWingColumns = {
+    {{0, 1, 2, 3, 4, 5, kPhi1, kTheta1}, {0, 1, 2, 3, 4, 5, kPhi2, kTheta2}}};
+
+Eigen::Matrix<double, 3, 8> wing_columns(const Jac& J, int i) {
+  Eigen::Matrix<double, 3, 8> out;
+  for (int c = 0; c < 8; ++c) out.col(c) = J.col(kWingColumns[i][c]);
+  return out;
+}
+
+}  // namespace
+
 Mat10 mass_matrix(const MavModel& m, const Kinematics& k) {
-  // lazyProduct: coefficient-wise products beat Eigen's GEMM path at these tiny fixed sizes.
+  // Each wing adds J_vᵀ m J_v + J_ωᵀ J J_ω on its 8 coordinates only (the other wing's columns
+  // of its Jacobians are zero); lazyProduct: coefficient-wise products beat Eigen's GEMM path at
+  // these tiny fixed sizes.
   Mat10 M = Mat10::Zero();
   M.block<3, 3>(kXb, kXb) = m.body.mass * Mat3::Identity();
   M.block<3, 3>(kPhiB, kPhiB) = k.T_b.transpose() * m.body.inertia * k.T_b;
   for (int i = 0; i < 2; ++i) {
-    const Jac JvT = m.wings[i].mass * k.Jv_w[i];
-    const Jac JwJ = m.wings[i].inertia * k.Jw_w[i];
-    M.noalias() += JvT.transpose().lazyProduct(k.Jv_w[i]);
-    M.noalias() += k.Jw_w[i].transpose().lazyProduct(JwJ);
+    const Eigen::Matrix<double, 3, 8> Jv = wing_columns(k.Jv_w[i], i), Jw = wing_columns(k.Jw_w[i], i);
+    const Eigen::Matrix<double, 3, 8> mJv = m.wings[i].mass * Jv, JJw = m.wings[i].inertia * Jw;
+    const Eigen::Matrix<double, 8, 8> Mi = Jv.transpose().lazyProduct(mJv) + Jw.transpose().lazyProduct(JJw);
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b) M(kWingColumns[i][a], kWingColumns[i][b]) += Mi(a, b);
   }
   return M;
 }
