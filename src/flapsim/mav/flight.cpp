@@ -39,8 +39,10 @@ void total_equations(const FlightModel& fm, const FullState& s, const Kinematics
   else h += L.added_mass * qdd_lag;  // explicit: p_a = -M_a q̈_(n-1)
 }
 
-FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t) {
-  FlightLoads L = flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, fm.flap.frequency()}, t);
+FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t,
+                     bool report_rows) {
+  FlightLoads L = flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, fm.flap.frequency()}, t,
+                               report_rows);
   if (fm.ground) {
     const auto [f, tau] = ground_loads(*fm.ground, s.q.head<3>(), k.R_b);
     L.loads.f_body_0 += f;
@@ -166,7 +168,7 @@ FlightDynamics::State FlightDynamics::derivative(double t, const State& y, const
 FlightDynamics::State FlightDynamics::rhs(double t, const State& y) const {
   const FullState s = full_state(t, y);
   const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
-  return pack(y, accelerations(s, k, loads_at(model_, s, k, t)).qdd);
+  return pack(y, accelerations(s, k, loads_at(model_, s, k, t, false)).qdd);
 }
 
 void FlightDynamics::after_step(double t, State& y) {

@@ -124,8 +124,10 @@ void set_flaps(const FlapCommander& cmd, double t, FullState& s);
 void total_equations(const FlightModel& fm, const FullState& s, const Kinematics& k,
                      const FlightLoads& L, const Vec10& qdd_lag, Mat10& M, Vec10& h);
 
-/// Loads on the vehicle at a state: QS wings and body, buoyancy, ground contact.
-FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t);
+/// Loads on the vehicle at a state: QS wings and body, buoyancy, ground contact (report_rows:
+/// see flight_loads).
+FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t,
+                     bool report_rows = true);
 
 /// The reduced-model ODE as a split system (integrate/schemes.hpp): state [q_r, q̇_r], with the
 /// body attitude in Euler angles (one set, or the dual sets switching where |cos θ_b| < 1/√2).

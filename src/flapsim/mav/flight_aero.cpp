@@ -1,5 +1,6 @@
 #include "flapsim/mav/flight_aero.hpp"
 
+#include <cassert>
 #include <cmath>
 
 #include "flapsim/core/constants.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 // Wing i: QS loads from the vehicle motion, and its added-mass matrix.
 void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,
-                int i, FlightLoads& out) {
+                int i, bool report_rows, FlightLoads& out) {
   const WingParams& w = m.wings[i];
   const double sigma = i == 0 ? -1.0 : 1.0;  // wing 1 is the left wing (spec §0.3)
   const Mat3 W = k.R_w[i] * k.R_b;           // F0 -> F_i
@@ -46,29 +47,27 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   const double cn = a.wing_qs.coefficients.C_nc;
   const Row Aa = a.alpha_a * A;
   // The same q̈ part as loads: normal force -k Σ c² dr (α_a A + σ r B + x_d C) q̈ and its moments.
-  const Row f_row = -kk * (s.c2 * Aa + s.r_c2 * B + s.xd_c2 * C);
-  out.wing_force_qdd[i] = W.transpose().col(2) * f_row;
-  out.wing_moment_qdd[i].row(0) = -kk * cn * sigma * (s.r_c2 * Aa + s.r2_c2 * B + s.r_xd_c2 * C);
-  out.wing_moment_qdd[i].row(1) = -kk * (s.xd_c2 * Aa + s.r_xd_c2 * B + s.xd2_c2 * C);
+  if (report_rows) {
+    const Row f_row = -kk * (s.c2 * Aa + s.r_c2 * B + s.xd_c2 * C);
+    out.wing_force_qdd[i] = W.transpose().col(2) * f_row;
+    out.wing_moment_qdd[i].row(0) = -kk * cn * sigma * (s.r_c2 * Aa + s.r2_c2 * B + s.r_xd_c2 * C);
+    out.wing_moment_qdd[i].row(1) = -kk * (s.xd_c2 * Aa + s.r_xd_c2 * B + s.xd2_c2 * C);
+  }
   // M_a = k Lᵀ S R with L = [A; C_nc B; C], R = [α_a A; B; C] and S the span sums, on the 8
   // coordinates wing i's Jacobians depend on (the body's and its own flap and pitch).
-  const std::array<int, 8> cols = {0, 1, 2, 3, 4, 5, flap_index(i), pitch_index(i)};
-  Eigen::Matrix<double, 3, 8> Lm, Rm;
-  for (int c = 0; c < 8; ++c) {
-    const int j = cols[c];
-    Lm.col(c) << A[j], cn * B[j], C[j];
-    Rm.col(c) << Aa[j], B[j], C[j];
-  }
+  Eigen::Matrix<double, 3, 10> L10, R10;
+  L10 << A, cn * B, C;
+  R10 << Aa, B, C;
+  const Eigen::Matrix<double, 3, 8> Lm = wing_columns(L10, i), Rm = wing_columns(R10, i);
   Mat3 S;
   S << s.c2, s.r_c2, s.xd_c2, s.r_c2, s.r2_c2, s.r_xd_c2, s.xd_c2, s.r_xd_c2, s.xd2_c2;
   const Eigen::Matrix<double, 3, 8> SR = kk * S * Rm;
   const Eigen::Matrix<double, 8, 8> Ma = Lm.transpose().lazyProduct(SR);
-  for (int a = 0; a < 8; ++a)
-    for (int b = 0; b < 8; ++b) out.added_mass(cols[a], cols[b]) += Ma(a, b);
+  add_wing_block(out.added_mass, Ma, i);
 }
 
 void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, const Vec10& qd,
-                const FlapCommand& flap, double t, FlightLoads& out) {
+                const FlapCommand& flap, double t, bool report_rows, FlightLoads& out) {
   const BodyAero& b = a.body;
   const double rho = a.density;
   const Vec3 v_b = k.R_b * qd.segment<3>(kXb);  // body velocity in F_b
@@ -108,12 +107,17 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   out.body_normal_force = F;
   out.loads.f_body_0 += k.R_b.transpose() * Vec3(0, 0, F);
   out.loads.tau_body_b += Vec3(0, tau_y, 0);
-  // Added mass of the elements, Σ k_b J_eᵀ J_e with J_e = vrow - l wrow (3.54), by the sums of l.
+  // Added mass of the elements, Σ k_b J_eᵀ J_e with J_e = vrow - l wrow (3.54), by the sums of l;
+  // the body Jacobians touch the body coordinates only (vrow columns 1-3, wrow 4-6).
   const double ka = 0.25 * pi * rho * b.C_a * b.diameter * b.diameter;
   const Row J0 = ka * (s0 * vrow - s1 * wrow), J1 = ka * (s1 * vrow - s2 * wrow);
-  out.added_mass.noalias() += vrow.transpose().lazyProduct(J0) - wrow.transpose().lazyProduct(J1);
-  out.body_force_qdd -= k.R_b.transpose().col(2) * J0;
-  out.body_moment_qdd.row(1) += J1;  // Σ l ka J_e
+  out.added_mass.topLeftCorner<6, 6>().noalias() +=
+      vrow.head<6>().transpose().lazyProduct(J0.head<6>()) -
+      wrow.head<6>().transpose().lazyProduct(J1.head<6>());
+  if (report_rows) {
+    out.body_force_qdd -= k.R_b.transpose().col(2) * J0;
+    out.body_moment_qdd.row(1) += J1;  // Σ l ka J_e
+  }
 }
 
 }  // namespace
@@ -139,6 +143,7 @@ ExternalLoads operator*(double s, ExternalLoads a) {
 }
 
 FlightLoads operator+(FlightLoads a, const FlightLoads& b) {
+  a.has_report_rows = a.has_report_rows && b.has_report_rows;
   a.loads = a.loads + b.loads;
   a.added_mass += b.added_mass;
   a.body_normal_force += b.body_normal_force;
@@ -167,6 +172,7 @@ FlightLoads operator*(double s, FlightLoads a) {
 }
 
 ExternalLoads FlightLoads::total(const Vec10& qdd) const {
+  assert(has_report_rows && "loads evaluated without their q̈ rows");
   ExternalLoads L = loads;
   for (int i = 0; i < 2; ++i) {
     L.f_wing_0[i] += wing_force_qdd[i] * qdd;
@@ -178,11 +184,12 @@ ExternalLoads FlightLoads::total(const Vec10& qdd) const {
 }
 
 FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,
-                         const Vec10& qd, const FlapCommand& flap, double t) {
+                         const Vec10& qd, const FlapCommand& flap, double t, bool report_rows) {
   FlightLoads out;
+  out.has_report_rows = report_rows;
   if (a.wings_enabled)
-    for (int i = 0; i < 2; ++i) wing_loads(m, a, k, qd, i, out);
-  if (a.body.enabled) body_loads(m, a, k, qd, flap, t, out);
+    for (int i = 0; i < 2; ++i) wing_loads(m, a, k, qd, i, report_rows, out);
+  if (a.body.enabled) body_loads(m, a, k, qd, flap, t, report_rows, out);
   if (a.buoyancy) out.loads.f_body_0 += Vec3(a.density * a.displaced_volume * m.gravity, 0, 0);  // (3.53)
   return out;
 }

@@ -66,6 +66,7 @@ struct FlightLoads {
   std::array<Rows, 2> wing_force_qdd{Rows::Zero(), Rows::Zero()};
   std::array<Rows, 2> wing_moment_qdd{Rows::Zero(), Rows::Zero()};
   Rows body_force_qdd = Rows::Zero(), body_moment_qdd = Rows::Zero();
+  bool has_report_rows = true;  ///< false: the rows above were not computed (see flight_loads)
   /// Loads with the q̈ part included, for output.
   ExternalLoads total(const Vec10& qdd) const;
 };
@@ -76,7 +77,10 @@ ExternalLoads operator*(double s, ExternalLoads a);
 FlightLoads operator+(FlightLoads a, const FlightLoads& b);
 FlightLoads operator*(double s, FlightLoads a);
 
+/// The loads at a state. `report_rows` = false skips the q̈ rows kept for output (the *_qdd
+/// members stay zero and total() must not be called): the integrators' hot path needs only the
+/// loads and M_a.
 FlightLoads flight_loads(const MavModel& m, const FlightAero& a, const Kinematics& k,
-                         const Vec10& qd, const FlapCommand& flap, double t);
+                         const Vec10& qd, const FlapCommand& flap, double t, bool report_rows = true);
 
 }  // namespace flapsim::mav

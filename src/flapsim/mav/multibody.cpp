@@ -90,19 +90,20 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const 
   return k;
 }
 
-namespace {
-
-// The coordinates a wing's Jacobians can depend on: the body's six and its own flap and pitch.
-constexpr std::array<std::array<int, 8>, 2> kWingColumns = {
-    {{0, 1, 2, 3, 4, 5, kPhi1, kTheta1}, {0, 1, 2, 3, 4, 5, kPhi2, kTheta2}}};
-
 Eigen::Matrix<double, 3, 8> wing_columns(const Jac& J, int i) {
   Eigen::Matrix<double, 3, 8> out;
-  for (int c = 0; c < 8; ++c) out.col(c) = J.col(kWingColumns[i][c]);
+  out.leftCols<6>() = J.leftCols<6>();
+  out.rightCols<2>() = J.middleCols<2>(flap_index(i));
   return out;
 }
 
-}  // namespace
+void add_wing_block(Mat10& M, const Eigen::Matrix<double, 8, 8>& B, int i) {
+  const int j = flap_index(i);
+  M.topLeftCorner<6, 6>() += B.topLeftCorner<6, 6>();
+  M.block<6, 2>(0, j) += B.topRightCorner<6, 2>();
+  M.block<2, 6>(j, 0) += B.bottomLeftCorner<2, 6>();
+  M.block<2, 2>(j, j) += B.bottomRightCorner<2, 2>();
+}
 
 Mat10 mass_matrix(const MavModel& m, const Kinematics& k) {
   // Each wing adds J_vᵀ m J_v + J_ωᵀ J J_ω on its 8 coordinates only (the other wing's columns
@@ -115,8 +116,7 @@ Mat10 mass_matrix(const MavModel& m, const Kinematics& k) {
     const Eigen::Matrix<double, 3, 8> Jv = wing_columns(k.Jv_w[i], i), Jw = wing_columns(k.Jw_w[i], i);
     const Eigen::Matrix<double, 3, 8> mJv = m.wings[i].mass * Jv, JJw = m.wings[i].inertia * Jw;
     const Eigen::Matrix<double, 8, 8> Mi = Jv.transpose().lazyProduct(mJv) + Jw.transpose().lazyProduct(JJw);
-    for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b) M(kWingColumns[i][a], kWingColumns[i][b]) += Mi(a, b);
+    add_wing_block(M, Mi, i);
   }
   return M;
 }

@@ -69,6 +69,11 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const 
 /// Rate map T_b of Eq. (3.11): ω_b (F_b) = T_b [φ̇_b, θ̇_b, ψ̇_b]; singular at θ_b = ±π/2.
 Mat3 body_rate_map(double phi_b, double theta_b);
 
+/// Wing i's Jacobians depend on 8 coordinates only: the body's six and its own φ_i, θ_i. These
+/// gather a Jacobian's columns for them and add an 8×8 block over them into a 10×10 matrix.
+Eigen::Matrix<double, 3, 8> wing_columns(const Jac& J, int i);
+void add_wing_block(Mat10& M, const Eigen::Matrix<double, 8, 8>& B, int i);
+
 /// Mass matrix M(q) (symmetric positive definite away from θ_b = ±π/2).
 Mat10 mass_matrix(const MavModel& m, const Kinematics& k);
 /// Coriolis and centrifugal forces C(q, q̇) q̇.
