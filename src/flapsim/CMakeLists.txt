@@ -34,8 +34,10 @@ target_compile_definitions(flapsim PRIVATE FLAPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(flapsim
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::headers
   PRIVATE flapsim_warnings GSL::gsl ${UDUNITS2_LIBRARY} Threads::Threads)
+# -fno-math-errno: nothing in flapsim reads errno, and without it GCC can neither share sin/cos
+# of the same angle between the rotations of a kinematics evaluation nor vectorise sqrt.
+target_compile_options(flapsim PRIVATE -fno-math-errno)
 # The blade-element loop (aero/qs_wing.cpp) calls glibc's libmvec vector atan2 from an `omp simd`
-# loop: -fopenmp-simd honours the pragma only (no OpenMP runtime); -fno-math-errno lets sqrt
-# vectorise (nothing in flapsim reads errno).
-set_source_files_properties(aero/qs_wing.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
+# loop: -fopenmp-simd honours the pragma only (no OpenMP runtime).
+set_source_files_properties(aero/qs_wing.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
 target_link_libraries(flapsim PUBLIC mvec)
