@@ -91,7 +91,7 @@ __attribute__((target_clones("avx2,fma", "default")))
 void strip_forces(const StripConstants& k, int m, const double* __restrict r,
                   const double* __restrict dr, const double* __restrict chord,
                   const double* __restrict d_h, double* __restrict f_tr, double* __restrict f_r1,
-                  double* __restrict arm_tr) {
+                  double* __restrict arm_tr, double* __restrict alpha_out) {
 #pragma omp simd
   for (int i = 0; i < m; ++i) {
     const double vx = k.vx0 - r[i] * k.wz, vz = k.vz0 + r[i] * k.wx;
@@ -112,6 +112,7 @@ void strip_forces(const StripConstants& k, int m, const double* __restrict r,
     f_tr[i] = -sgn_vz * CN * 0.5 * k.rho * speed * speed * ch * dr[i];          // (2.13a)
     f_r1[i] = -k.C_rot * k.rho * speed * k.wy * ch * ch * rot_factor * dr[i];   // (2.13b)
     arm_tr[i] = (k.cop0 + k.cop1 * alpha) * ch - d_h[i];
+    alpha_out[i] = alpha;
   }
 }
 
@@ -152,11 +153,14 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
   k.x_rot = c.x_rot;
   QsLoads L;
   constexpr int kChunk = 64;
-  std::array<double, kChunk> f_tr, f_r1, arm_tr;
+  std::array<double, kChunk> f_tr, f_r1, arm_tr, alpha;
+  // The reported angle of attack: that of the strip at 70 % of the strips.
+  const int ref = std::min(e.size() - 1, static_cast<int>(0.7 * e.size()));
   for (int i0 = 0; i0 < e.size(); i0 += kChunk) {
     const int m = std::min(kChunk, e.size() - i0);
     strip_forces(k, m, e.r.data() + i0, e.dr.data() + i0, e.chord.data() + i0, e.d_h.data() + i0,
-                 f_tr.data(), f_r1.data(), arm_tr.data());
+                 f_tr.data(), f_r1.data(), arm_tr.data(), alpha.data());
+    if (ref >= i0 && ref < i0 + m) L.alpha = alpha[ref - i0];
     for (int j = 0; j < m; ++j) {
       const int i = i0 + j;
       const double ch = e.chord[i], w = e.dr[i];
@@ -174,11 +178,6 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
       L.moment_w[kRot2].y() += k.rot2 * e.i2[i] * w;
     }
   }
-  // The reported angle of attack: that of the strip at 70 % of the strips.
-  const int ref = std::min(e.size() - 1, static_cast<int>(0.7 * e.size()));
-  const double r = e.r[ref];
-  L.alpha = incidence_of_velocity(c, k.vx0 - r * k.wz, k.vz0 + r * k.wx,
-                                  std::hypot(k.vx0 - r * k.wz, k.vz0 + r * k.wx)).alpha;
   return L;
 }
 

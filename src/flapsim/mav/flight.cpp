@@ -19,8 +19,11 @@ const double kSwitch = 1.0 / std::sqrt(2.0);  // |cos θ_b| below which the othe
 
 // Prescribed flap angles at t into q, q̇ (φ_1 = -φ̂_1, φ_2 = +φ̂_2, spec §0.3).
 void set_flaps(const FlapCommander& cmd, double t, FullState& s) {
+  // Without a controller both wings follow the one profile: evaluate it once.
+  const std::optional<control::AngleSample> shared =
+      cmd.active() ? std::nullopt : std::optional(cmd.command(0, t));
   for (int i = 0; i < 2; ++i) {
-    const control::AngleSample phi = cmd.command(i, t);
+    const control::AngleSample phi = shared ? *shared : cmd.command(i, t);
     const double sigma = i == 0 ? -1.0 : 1.0;
     s.q[flap_index(i)] = sigma * phi.value;
     s.qd[flap_index(i)] = sigma * phi.rate;

@@ -113,9 +113,15 @@ Mat10 mass_matrix(const MavModel& m, const Kinematics& k) {
   M.block<3, 3>(kXb, kXb) = m.body.mass * Mat3::Identity();
   M.block<3, 3>(kPhiB, kPhiB) = k.T_b.transpose() * m.body.inertia * k.T_b;
   for (int i = 0; i < 2; ++i) {
-    const Eigen::Matrix<double, 3, 8> Jv = wing_columns(k.Jv_w[i], i), Jw = wing_columns(k.Jw_w[i], i);
-    const Eigen::Matrix<double, 3, 8> mJv = m.wings[i].mass * Jv, JJw = m.wings[i].inertia * Jw;
-    const Eigen::Matrix<double, 8, 8> Mi = Jv.transpose().lazyProduct(mJv) + Jw.transpose().lazyProduct(JJw);
+    // Mi = Gᵀ D G with G = [J_v; J_ω] and D = diag(m I, J): symmetric, so one triangle.
+    Eigen::Matrix<double, 6, 8> G, DG;
+    G.topRows<3>() = wing_columns(k.Jv_w[i], i);
+    G.bottomRows<3>() = wing_columns(k.Jw_w[i], i);
+    DG.topRows<3>() = m.wings[i].mass * G.topRows<3>();
+    DG.bottomRows<3>() = m.wings[i].inertia * G.bottomRows<3>();
+    Eigen::Matrix<double, 8, 8> Mi;
+    for (int a = 0; a < 8; ++a)
+      for (int b = a; b < 8; ++b) Mi(a, b) = Mi(b, a) = G.col(a).dot(DG.col(b));
     add_wing_block(M, Mi, i);
   }
   return M;
