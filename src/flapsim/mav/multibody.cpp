@@ -79,7 +79,10 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const 
     Jr.block<3, 3>(0, kXb) = Mat3::Identity();
     Jr.block<3, 3>(0, kPhiB) = -Rb_T * skew(w.root_b) * k.T_b;
     Jac& Jv = k.Jv_w[i];
-    Jv = Jr - W_T * skew(w.com_i) * Jw;  // v_i = v_root + (R_i R_b)ᵀ (ω_i × r_c)
+    Jv = Jr;  // v_i = v_root + (R_i R_b)ᵀ (ω_i × r_c); J_ω is zero outside ρ_b and wing i's two
+    const Mat3 WS = W_T * skew(w.com_i);
+    Jv.block<3, 3>(0, kPhiB).noalias() -= WS * Jw.block<3, 3>(0, kPhiB);
+    Jv.block<3, 2>(0, jf).noalias() -= WS * Jw.block<3, 2>(0, jf);
     // Accelerations at q̈ = 0 (A.8): Ṙ_i = -ω̃_rel R_i, so Ṙ_i T_b Θ̇_b = -ω_rel × (R_i ω_b).
     k.alpha0_w[i] = -omega_rel.cross(Ri * k.omega_b) + Ri * k.alpha0_b + k.T_w_dot[i] * Theta_i_dot;
     const Vec3& wb = k.omega_b;
@@ -186,7 +189,9 @@ PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
   Eigen::Matrix<double, 8, 1> rhs;
   for (int a = 0; a < 8; ++a) {
     rhs[a] = -h[K[a]] - M(K[a], kPhi1) * phi_ddot[0] - M(K[a], kPhi2) * phi_ddot[1];
-    for (int b = 0; b < 8; ++b) Mr(a, b) = M(K[a], K[b]);
+    for (int b = 0; b < 6; ++b) Mr(a, b) = M(K[a], b);
+    Mr(a, 6) = M(K[a], kTheta1);
+    Mr(a, 7) = M(K[a], kTheta2);
   }
   const Eigen::Matrix<double, 8, 1> x = Mr.partialPivLu().solve(rhs);
   PrescribedFlapAccel out;
