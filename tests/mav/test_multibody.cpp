@@ -136,20 +136,26 @@ struct PrescribedFlight {
   }
 };
 
-struct Momenta {
-  Vec3 P, H;  // linear momentum and angular momentum about the F0 origin
-};
 Momenta momenta(const MavModel& m, const Vec10& q, const Vec10& qd) {
-  const Kinematics k = kinematics(m, q, qd);
-  Momenta out{m.body.mass * qd.head<3>(), Vec3::Zero()};
-  out.H = q.head<3>().cross(out.P) + k.R_b.transpose() * (m.body.inertia * k.omega_b);
-  for (int i = 0; i < 2; ++i) {
-    const Vec3 v = k.Jv_w[i] * qd;
-    out.P += m.wings[i].mass * v;
-    out.H += k.r_com_w[i].cross(m.wings[i].mass * v) +
-             (k.R_w[i] * k.R_b).transpose() * (m.wings[i].inertia * k.omega_w[i]);
-  }
-  return out;
+  return mav::momenta(m, kinematics(m, q, qd), q, qd);
+}
+
+// Linear momentum = total mass × the rate of the system CoM, by central differences of positions
+// alone (independent of the velocity Jacobians the library uses).
+TEST(Multibody, LinearMomentumIsTotalMassTimesTheCentreOfMassRate) {
+  const MavModel m = mav_preset("MAV_II");
+  const Vec10 q = (Vec10() << 0.01, -0.02, 0.03, 0.2, 0.4, -0.3, 0.5, 0.3, -0.6, -0.2).finished();
+  const Vec10 qd = (Vec10() << 0.1, -0.05, 0.02, 3, -2, 1, 150, 80, -140, -60).finished();
+  const auto com = [&](const Vec10& x) {
+    const Kinematics k = kinematics(m, x, Vec10::Zero());
+    Vec3 c = m.body.mass * x.head<3>();
+    for (int i = 0; i < 2; ++i) c += m.wings[i].mass * k.r_com_w[i];
+    return c;
+  };
+  const double h = 1e-6;
+  const Vec3 fd = (com(q + h * qd) - com(q - h * qd)) / (2 * h);
+  const Vec3 P = momenta(m, q, qd).linear;
+  EXPECT_LT((P - fd).norm(), 1e-7 * P.norm());
 }
 
 TEST(Multibody, FrozenFlappingWithoutGravityConservesMomentaAndEnergy) {
@@ -177,8 +183,8 @@ TEST(Multibody, FrozenFlappingWithoutGravityConservesMomentaAndEnergy) {
   for (int n = 0; n < 10000; ++n) integrate::rk4_step(sys, n * h, y, h);
   const Momenta M1 = mom(y);
   EXPECT_NEAR(energy(y), E0, 1e-9 * E0);
-  EXPECT_LT((M1.P - M0.P).norm(), 1e-10 * M0.P.norm());
-  EXPECT_LT((M1.H - M0.H).norm(), 1e-9 * M0.H.norm());
+  EXPECT_LT((M1.linear - M0.linear).norm(), 1e-10 * M0.linear.norm());
+  EXPECT_LT((M1.angular - M0.angular).norm(), 1e-9 * M0.angular.norm());
 }
 
 TEST(Multibody, AllTenCoordinatesFreeConserveEnergyWithGravityAndSprings) {

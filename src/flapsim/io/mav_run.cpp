@@ -27,6 +27,9 @@ std::vector<std::string> flight_columns(bool controlled) {
   for (const char* who : {"wing_1", "wing_2", "body"})
     for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("moment_") + who + "_" + ax + "[N*m]");
   for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("omega_b_") + ax + "[rad/s]");
+  for (const char* ax : {"x", "y", "z"}) c.push_back(std::string("momentum_") + ax + "[kg*m/s]");
+  for (const char* ax : {"x", "y", "z"})
+    c.push_back(std::string("angular_momentum_") + ax + "[kg*m^2/s]");
   if (controlled)
     for (const char* n : {"flap_amplitude_1[rad]", "flap_bias_1[rad]", "flap_amplitude_2[rad]",
                           "flap_bias_2[rad]"})
@@ -58,6 +61,8 @@ void flight_values(const FlightSample& s, bool controlled, std::vector<double>& 
   for (const Vec3* f : {&L.tau_wing_i[0], &L.tau_wing_i[1], &L.tau_body_b})
     for (int a = 0; a < 3; ++a) v.push_back((*f)[a]);
   for (int a = 0; a < 3; ++a) v.push_back(s.omega_b[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(s.momenta.linear[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(s.momenta.angular[a]);
   if (controlled)
     for (int i = 0; i < 2; ++i) {
       v.push_back(s.amplitude[i]);

@@ -321,6 +321,7 @@ FlightSample make_sample(const Dyn& dyn, const FlightModel& model, double t,
   s.omega_b = k.omega_b;
   s.kinetic = kinetic_energy(model.vehicle, k, f.qd);
   s.potential = potential_energy(model.vehicle, k, f.q);
+  s.momenta = momenta(model.vehicle, k, f.q, f.qd);
   s.q = f.q;
   s.qd = f.qd;
   s.qdd = acc.qdd;

@@ -211,6 +211,7 @@ struct FlightSample {
   Vec3 omega_b = Vec3::Zero();  ///< body angular velocity, F_b
   std::array<double, 2> amplitude{}, bias{};  ///< a_i, b_i of the flap command (3.44)
   double kinetic = 0, potential = 0;
+  Momenta momenta;  ///< linear (F0) and angular about the F0 origin (F0)
   FlightLoads loads;    ///< as used by the equations (q̈ part in the added-mass matrix)
   ExternalLoads total;  ///< the loads with their q̈ part, for output
 };

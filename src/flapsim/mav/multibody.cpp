@@ -173,6 +173,19 @@ double potential_energy(const MavModel& m, const Kinematics& k, const Vec10& q) 
   return V;
 }
 
+Momenta momenta(const MavModel& m, const Kinematics& k, const Vec10& q, const Vec10& qd) {
+  Momenta out;
+  out.linear = m.body.mass * qd.head<3>();
+  out.angular = q.head<3>().cross(out.linear) + k.R_b.transpose() * (m.body.inertia * k.omega_b);
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 p = m.wings[i].mass * (k.Jv_w[i] * qd);
+    out.linear += p;
+    out.angular += k.r_com_w[i].cross(p) +
+                   (k.R_w[i] * k.R_b).transpose() * (m.wings[i].inertia * k.omega_w[i]);
+  }
+  return out;
+}
+
 Vec10 generalized_forces(const Kinematics& k, const ExternalLoads& L) {
   // Eq. (3.20) without the constraint torques (those are the drive torques of (3.26)).
   Vec10 p = k.Jv_b.transpose() * L.f_body_0 + k.Jw_b.transpose() * L.tau_body_b;

@@ -85,6 +85,13 @@ Vec10 potential_forces(const MavModel& m, const Kinematics& k, const Vec10& q);
 double kinetic_energy(const MavModel& m, const Kinematics& k, const Vec10& qd);
 double potential_energy(const MavModel& m, const Kinematics& k, const Vec10& q);
 
+/// Linear momentum of the vehicle and its angular momentum about the F0 origin, both in F0.
+struct Momenta {
+  Vec3 linear = Vec3::Zero();   ///< [kg*m/s]
+  Vec3 angular = Vec3::Zero();  ///< [kg*m^2/s]
+};
+Momenta momenta(const MavModel& m, const Kinematics& k, const Vec10& q, const Vec10& qd);
+
 /// External loads: body force (F0) and moment about the body CoM (F_b); wing force (F0) and
 /// moment about the wing root (F_i), as in Eq. (3.20).
 struct ExternalLoads {

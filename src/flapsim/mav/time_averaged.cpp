@@ -226,6 +226,7 @@ void simulate_time_averaged(const FlightModel& model, const Vec10& q0, const Vec
       set_output_attitude(s, k.R_b, k.omega_b);
       s.kinetic = kinetic_energy(model.vehicle, k, fs.qd);
       s.potential = potential_energy(model.vehicle, k, fs.q);
+      s.momenta = momenta(model.vehicle, k, fs.q, fs.qd);
       s.loads = avg.loads;
       s.total = avg.loads.loads;  // period averages (their q̈ part is in ⟨M_a⟩)
       const auto& ctrl = dyn.commander().controller();
