@@ -33,9 +33,11 @@ FrozenBodyWings::Load FrozenBodyWings::load(double t, const State& w) const {
   return loads(t, s, kinematics(model_.vehicle, s.q, s.qd, s.chart));
 }
 
-FrozenBodyWings::Load FrozenBodyWings::loads(double t, const FullState& s, const Kinematics& k) const {
+FrozenBodyWings::Load FrozenBodyWings::loads(double t, const FullState& s, const Kinematics& k,
+                                             bool report_rows) const {
   // Ground contact depends on the body pose alone: the outer step applies it at every stage.
-  return flight_loads(model_.vehicle, model_.aero, k, s.qd, {&model_.flap, model_.flap.frequency()}, t);
+  return flight_loads(model_.vehicle, model_.aero, k, s.qd, {&model_.flap, model_.flap.frequency()},
+                      t, report_rows);
 }
 
 Vec10 FrozenBodyWings::accelerations(const FullState& s, const Kinematics& k, const Load& L) const {
@@ -58,10 +60,11 @@ Vec10 FrozenBodyWings::accelerations(double t, const State& w, const Load& L) co
   return accelerations(s, kinematics(model_.vehicle, s.q, s.qd, s.chart), L);
 }
 
-std::pair<FrozenBodyWings::Load, Vec10> FrozenBodyWings::evaluate(double t, const State& w) const {
+std::pair<FrozenBodyWings::Load, Vec10> FrozenBodyWings::evaluate(double t, const State& w,
+                                                                  bool report_rows) const {
   const FullState s = full_state(t, w);
   const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
-  Load L = loads(t, s, k);
+  Load L = loads(t, s, k, report_rows);
   const Vec10 qdd = accelerations(s, k, L);
   return {std::move(L), qdd};
 }
@@ -115,7 +118,7 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
       for (int a = 0; a < 4; ++a) w[a] += 0.5 * h * (k1[a] + k2[a]);
     } else {  // classic RK4, load re-evaluated at each stage
       const auto f = [&](double ts, const W& ws) {
-        const Vec10 a = wings.evaluate(ts, ws).second;
+        const Vec10 a = wings.evaluate(ts, ws, false).second;
         return W{ws[2], ws[3], a[kTheta1], a[kTheta2]};
       };
       const W k2 = f(t + 0.5 * h, axpy(k1, 0.5 * h));

@@ -36,12 +36,13 @@ class FrozenBodyWings {
   State derivative(double t, const State& w, const Load& L) const;
   /// q̈ of the full state: body entries as given, flaps prescribed, wings from their rows.
   Vec10 accelerations(double t, const State& w, const Load& L) const;
-  /// load() and accelerations() with one evaluation of the kinematics.
-  std::pair<Load, Vec10> evaluate(double t, const State& w) const;
+  /// load() and accelerations() with one evaluation of the kinematics (report_rows: see
+  /// flight_loads; the stages that only advance the state do not need them).
+  std::pair<Load, Vec10> evaluate(double t, const State& w, bool report_rows = true) const;
   const FlightModel& model() const { return model_; }
 
  private:
-  Load loads(double t, const FullState& s, const Kinematics& k) const;
+  Load loads(double t, const FullState& s, const Kinematics& k, bool report_rows = true) const;
   Vec10 accelerations(const FullState& s, const Kinematics& k, const Load& L) const;
 
   const FlightModel& model_;
