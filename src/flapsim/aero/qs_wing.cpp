@@ -80,7 +80,7 @@ struct StripConstants {
   double cd_mean, cd_amp, cl1, cl2, cl3;  // (2.16b), (2.17)
   double cop0, cop1;            // x_cp = cop0 + cop1 α (Eqs. 2.20, 2.21, or 1/4)
   double sin2_rot;              // 1: rotational force × sin 2α (corrected form), 0: standard
-  double C_rot, C_add, C_nc, x_rot;
+  double C_rot;
 };
 
 // The α-dependent part of the strips [0, m): translational and rotational-circulation forces
@@ -148,9 +148,6 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
   k.cop1 = centre_of_pressure(c.cop, 1.0) - k.cop0;
   k.sin2_rot = c.rotational == RotationalForm::kSin2Alpha ? 1.0 : 0.0;
   k.C_rot = c.C_rot;
-  k.C_add = c.C_add;
-  k.C_nc = c.C_nc;
-  k.x_rot = c.x_rot;
   QsLoads L;
   constexpr int kChunk = 64;
   std::array<double, kChunk> f_tr, f_r1, arm_tr, alpha;

@@ -122,7 +122,8 @@ std::vector<SweepCell> run_sweep(const std::string& case_file,
   const SweepKind kind = sweep_kind(case_file);
   std::vector<config::WingCase> wings;
   std::vector<config::MavCase> mavs;
-  (kind == SweepKind::kWing ? wings.reserve(n) : mavs.reserve(n));
+  if (kind == SweepKind::kWing) wings.reserve(n);
+  else mavs.reserve(n);  // no reallocation: the cells' cases stay where the runs read them
   for (std::size_t i = 0; i < n; ++i) {
     SweepCell& c = cells[i];
     c.overrides = base_overrides;

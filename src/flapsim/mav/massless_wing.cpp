@@ -16,14 +16,6 @@ MavModel without_wing_inertia(const MavModel& m) {
   return out;
 }
 
-double wing_pitch_acceleration(const Mat10& M, const Vec10& h, const Vec10& qdd, int i) {
-  const int r = pitch_index(i);
-  double rhs = -h[r];
-  for (int j = 0; j < 10; ++j)
-    if (j != r) rhs -= M(r, j) * qdd[j];
-  return rhs / M(r, r);
-}
-
 Vec10 single_wing_correction(const MavModel& m, const FullState& s, const Kinematics& k) {
   Vec10 qd = s.qd;
   qd.head<6>().setZero();

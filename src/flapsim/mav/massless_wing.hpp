@@ -21,9 +21,6 @@ namespace flapsim::mav {
 /// the body rows of its M, C q̇ and ∂V/∂q are M_b, C_b q̇_b and m_b g u of (3.38).
 MavModel without_wing_inertia(const MavModel& m);
 
-/// Pitch acceleration of wing i from its row of M_tot q̈ + h = 0, all other entries of q̈ given.
-double wing_pitch_acceleration(const Mat10& M, const Vec10& h, const Vec10& qdd, int i);
-
 /// What (3.40) changes in h for the wing rows: the velocity forces C q̇ with the body at rest
 /// (q̇_b = 0, Ġ ρ̇ = 0), C_(8,7) φ̇_1 + C_(8,8) θ̇_1, minus those of the real motion; zero on the
 /// other rows. Add it to h of the total equations.
