@@ -26,3 +26,11 @@ add_subdirectory(cli)
 find_package(mujoco REQUIRED CONFIG)
 flapsim_test_module(mav mav/test_multibody.cpp mav/test_flight.cpp mav/test_reduced_models.cpp)
 target_link_libraries(flapsim_mav_tests PRIVATE mujoco::mujoco)
+
+# CFD tier (issue 4): meshes and geometry, mesh files and generators, overset assembly.
+function(flapsim_cfd_test_module name)
+  flapsim_test_module(${name} ${ARGN})
+  target_link_libraries(flapsim_${name}_tests PRIVATE flapsim_cfd)
+endfunction()
+flapsim_cfd_test_module(cfd_mesh cfd/mesh/test_mesh_geometry.cpp)
+flapsim_cfd_test_module(cfd_io_lib cfd/io/test_gmsh.cpp)

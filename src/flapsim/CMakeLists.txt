@@ -41,3 +41,4 @@ target_compile_options(flapsim PRIVATE -fno-math-errno)
 # loop: -fopenmp-simd honours the pragma only (no OpenMP runtime).
 set_source_files_properties(aero/qs_wing.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
 target_link_libraries(flapsim PUBLIC mvec)
+add_subdirectory(cfd)

@@ -32,4 +32,10 @@ class SimulationError : public Error {
   using Error::Error;
 };
 
+/// A mesh that cannot be used: bad connectivity, degenerate cells, failed overset assembly.
+class MeshError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace flapsim
