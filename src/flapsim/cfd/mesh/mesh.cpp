@@ -455,10 +455,9 @@ void Mesh::update_geometry() {
   for (Index f = 0; f < nf; ++f)
     face_geometry(dimension_, points_, face_nodes(f), face_area_vectors_[static_cast<std::size_t>(f)],
                   face_centroids_[static_cast<std::size_t>(f)]);
-  // Cells as pyramids (3D) or triangles (2D) from an interior estimate to each face: the
-  // divergence-theorem volume and centroid, exact for any closed cell with planar faces.
-  const double factor = dimension_ == 3 ? 1.0 / 3.0 : 0.5;
-  const double w_face = dimension_ == 3 ? 0.75 : 2.0 / 3.0;
+  // Cells as tetrahedra (3D) or triangles (2D) from an interior estimate to every triangle of
+  // the faces' node-average fans: the exact volume and centroid of the triangulated cell, the
+  // same triangulation the swept volumes use, so the discrete GCL holds to round-off.
   cell_volumes_.resize(static_cast<std::size_t>(nc));
   cell_centroids_.resize(static_cast<std::size_t>(nc));
   for (Index c = 0; c < nc; ++c) {
@@ -470,10 +469,33 @@ void Mesh::update_geometry() {
     Vec3 moment = Vec3::Zero();
     for (Index f : faces) {
       const double sign = face_owner_[f] == c ? 1.0 : -1.0;
-      const Vec3& xf = face_centroids_[static_cast<std::size_t>(f)];
-      const double v = sign * factor * face_area_vectors_[static_cast<std::size_t>(f)].dot(xf - estimate);
-      volume += v;
-      moment += v * (w_face * xf + (1.0 - w_face) * estimate);
+      const auto nodes = face_nodes(f);
+      if (dimension_ == 2) {
+        const Vec3& a = points_[nodes[0]];
+        const Vec3& b = points_[nodes[1]];
+        const double v = sign * 0.5 * face_area_vectors_[static_cast<std::size_t>(f)].dot(a - estimate);
+        volume += v;
+        moment += v * (estimate + a + b) / 3.0;
+        continue;
+      }
+      const std::size_t n = nodes.size();
+      if (n == 3) {
+        const Vec3& a = points_[nodes[0]];
+        const double v = sign * face_area_vectors_[static_cast<std::size_t>(f)].dot(a - estimate) / 3.0;
+        volume += v;
+        moment += v * (estimate + a + points_[nodes[1]] + points_[nodes[2]]) / 4.0;
+        continue;
+      }
+      Vec3 centre = Vec3::Zero();
+      for (Index v : nodes) centre += points_[v];
+      centre /= static_cast<double>(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& p = points_[nodes[i]];
+        const Vec3& q = points_[nodes[(i + 1) % n]];
+        const double v = sign * (p - estimate).cross(q - estimate).dot(centre - estimate) / 6.0;
+        volume += v;
+        moment += v * (estimate + centre + p + q) / 4.0;
+      }
     }
     cell_volumes_[static_cast<std::size_t>(c)] = volume;
     cell_centroids_[static_cast<std::size_t>(c)] = volume != 0.0 ? Vec3(moment / volume) : estimate;
