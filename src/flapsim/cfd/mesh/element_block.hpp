@@ -5,6 +5,7 @@
 /// Fluent). Readers fill one of these; Mesh::from_elements / Mesh::from_faces build the mesh.
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct ElementBlock {
   std::vector<Index> boundary_face_nodes;
   std::vector<Index> boundary_face_patch;  ///< index into patch_names, one per boundary face
   std::vector<std::string> patch_names;
+  /// Patch of the boundary faces no listed face names (e.g. the wall left by keep_cells).
+  std::string default_patch = "unassigned";
 
   Index n_cells() const { return static_cast<Index>(cell_types.size()); }
   Index n_boundary_faces() const { return static_cast<Index>(boundary_face_patch.size()); }
@@ -39,6 +42,22 @@ struct ElementBlock {
   /// Index of the patch with this name, appended if new.
   Index patch_index(const std::string& patch_name);
 };
+
+/// Keeps the cells for which keep(cell) is true (points are kept; unused ones are harmless).
+/// The faces the removed cells leave exposed go to `exposed_patch` (carving a body out of a
+/// block: a box with a plate-shaped hole is a body-fitted wing block).
+void keep_cells(ElementBlock& block, const std::function<bool(Index)>& keep,
+                const std::string& exposed_patch);
+
+/// Renames the patches `from` to `to` (merging them): e.g. the six sides of a structured
+/// block into one overset outer boundary.
+void rename_patches(ElementBlock& block, const std::vector<std::string>& from, const std::string& to);
+
+/// Merges points closer than `tolerance` (the periodic seam of an O-grid, the interfaces of
+/// point-matched multi-block files); boundary faces that become interior are then ignored by
+/// Mesh::from_elements.
+/// Returns the number of points merged away.
+Index merge_coincident_points(ElementBlock& block, double tolerance);
 
 /// Faces by node lists with the cells on either side (cell1 = -1 on the boundary). Face
 /// orientation may be either way: the mesh orients faces from the geometry.

@@ -246,7 +246,8 @@ Mesh Mesh::from_elements(const ElementBlock& block) {
   mesh.cell_types_ = block.cell_types;
   mesh.cell_node_offsets_ = block.cell_node_offsets;
   mesh.cell_nodes_ = block.cell_nodes;
-  mesh.finish(face_offsets, face_nodes, owner, neighbour, patch, std::move(patch_names));
+  mesh.finish(face_offsets, face_nodes, owner, neighbour, patch, std::move(patch_names),
+              block.default_patch);
   return mesh;
 }
 
@@ -340,21 +341,23 @@ Mesh Mesh::from_faces(const FaceBlock& block) {
     mesh.cell_nodes_.insert(mesh.cell_nodes_.end(), cn.begin(), cn.end());
     mesh.cell_node_offsets_.push_back(static_cast<Index>(mesh.cell_nodes_.size()));
   }
-  mesh.finish(offsets, nodes, owner, neighbour, patch, block.patch_names);
+  mesh.finish(offsets, nodes, owner, neighbour, patch, block.patch_names, "unassigned");
   return mesh;
 }
 
 void Mesh::finish(std::vector<Index>& face_offsets, std::vector<Index>& face_nodes,
                   std::vector<Index>& owner, std::vector<Index>& neighbour,
-                  std::vector<Index>& patch, std::vector<std::string> patch_names) {
+                  std::vector<Index>& patch, std::vector<std::string> patch_names,
+                  const std::string& default_patch) {
   const std::size_t n_faces = owner.size();
-  // Boundary faces no patch names go to "unassigned".
+  // Boundary faces no patch names go to the default patch.
   Index unassigned = kNone;
   for (std::size_t f = 0; f < n_faces; ++f) {
     if (neighbour[f] == kNone && (patch[f] < 0 || patch[f] >= static_cast<Index>(patch_names.size()))) {
       if (unassigned == kNone) {
-        patch_names.emplace_back("unassigned");
-        unassigned = static_cast<Index>(patch_names.size() - 1);
+        auto it = std::find(patch_names.begin(), patch_names.end(), default_patch);
+        if (it == patch_names.end()) it = patch_names.insert(patch_names.end(), default_patch);
+        unassigned = static_cast<Index>(it - patch_names.begin());
       }
       patch[f] = unassigned;
     }
@@ -559,7 +562,7 @@ void Mesh::renumber_cells(std::span<const Index> new_index) {
   std::vector<std::string> names;
   for (const auto& p : patches_) names.push_back(p.name);
   std::vector<Index> face_offsets = std::move(face_node_offsets_), face_nodes = std::move(face_nodes_);
-  finish(face_offsets, face_nodes, owner, neighbour, patch, std::move(names));
+  finish(face_offsets, face_nodes, owner, neighbour, patch, std::move(names), "unassigned");
 }
 
 std::size_t Mesh::memory_bytes() const {

@@ -105,7 +105,8 @@ class Mesh {
   /// computes the geometry. Shared by both builders.
   void finish(std::vector<Index>& face_offsets, std::vector<Index>& face_nodes,
               std::vector<Index>& owner, std::vector<Index>& neighbour,
-              std::vector<Index>& patch, std::vector<std::string> patch_names);
+              std::vector<Index>& patch, std::vector<std::string> patch_names,
+              const std::string& default_patch);
   void orient_faces();
   void build_cell_faces();
   void check_volumes() const;

@@ -1,0 +1,115 @@
+#pragma once
+/// @file
+/// Overset grid assembly (spec/cfd.md §2, §5): hole cutting of every block's parent, the fringe
+/// (interpolation) layers, donor search and interpolation stencils, with diagnostics.
+///
+/// Topologies of Fig. 4.7 (a) and (b): block 0 is the background; every other block lies wholly
+/// inside its parent (an earlier block) and cuts only its parent. Several blocks may share a
+/// parent (several bodies in one background) and blocks may nest (body in a transition block
+/// in the background, the vehicle topology of Sec. 3.5). Model/Data split: OversetGrid holds the
+/// blocks and their motion; assemble() returns an Assembly, the state of one time level.
+
+#include <string>
+#include <vector>
+
+#include "flapsim/cfd/mesh/motion.hpp"
+#include "flapsim/cfd/overset/cell_status.hpp"
+#include "flapsim/cfd/overset/donor_search.hpp"
+#include "flapsim/cfd/overset/hole_cutting.hpp"
+#include "flapsim/cfd/overset/stencil.hpp"
+
+namespace flapsim::cfd::overset {
+
+/// How one block takes part in the assembly.
+struct BlockSpec {
+  int parent = -1;        ///< block it lies in and cuts (-1: the background, block 0 only)
+  CutSpec cut;            ///< outer/wall patches and transition width d0
+  int fringe_layers = 1;  ///< interpolation layers on each side of an interface
+};
+
+struct AssemblyOptions {
+  HoleCutMethod method = HoleCutMethod::search;
+  InterpolationScheme scheme = InterpolationScheme::linear;
+  bool allow_orphans = false;  ///< report fringe cells without donors instead of failing
+};
+
+/// A fringe cell without a valid donor.
+struct Orphan {
+  int block = -1;
+  Index cell = -1;
+  Vec3 location = Vec3::Zero();
+  std::string reason;
+};
+
+/// Donors and weights of every fringe cell (CSR over receivers).
+struct Stencils {
+  std::vector<int> receiver_block;
+  std::vector<Index> receiver_cell;
+  std::vector<int> donor_block;
+  std::vector<Index> offsets{0};
+  std::vector<Index> donor_cells;
+  std::vector<double> weights;
+  std::size_t size() const { return receiver_cell.size(); }
+};
+
+struct StatusCounts {
+  Index hidden = 0, active = 0, fringe = 0;
+};
+
+/// Wall-clock seconds of the assembly's phases.
+struct AssemblyTimings {
+  double cut = 0.0, fringe = 0.0, donors = 0.0, stencils = 0.0, total = 0.0;
+};
+
+/// Result of one assembly.
+struct Assembly {
+  std::vector<std::vector<CellStatus>> status;  ///< per block, per cell
+  std::vector<std::vector<int>> donor_block;    ///< per block, per cell: donor block or -1
+  Stencils stencils;
+  std::vector<Orphan> orphans;
+  std::vector<StatusCounts> counts;
+  long chained_donors = 0;     ///< fringe cells whose host is itself a fringe cell (implicit chain)
+  long linear_fallbacks = 0;   ///< stencils too small or flat for the linear scheme
+  long cut_points = 0;         ///< pushed b_out points (search method)
+  SearchStats search;
+  AssemblyTimings timings;
+  std::size_t memory_bytes() const;
+};
+
+/// Blocks of an overset case and their motion. The meshes move with set_pose / deform; the
+/// assembly keeps last step's hosts to warm-start the next one.
+class OversetGrid {
+ public:
+  /// Takes the meshes (block 0 the background) and their specs. Throws ConfigError for a parent
+  /// that is not an earlier block, and MeshError for blocks of different dimension.
+  OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs);
+  OversetGrid(const OversetGrid&) = delete;
+  OversetGrid& operator=(const OversetGrid&) = delete;
+
+  int n_blocks() const { return static_cast<int>(meshes_.size()); }
+  const Mesh& mesh(int b) const { return meshes_[static_cast<std::size_t>(b)]; }
+  const BlockSpec& spec(int b) const { return specs_[static_cast<std::size_t>(b)]; }
+  const std::vector<Vec3>& reference_points(int b) const { return reference_[static_cast<std::size_t>(b)]; }
+
+  /// Places block b rigidly (relative to its as-read reference configuration).
+  void set_pose(int b, const mesh::RigidPose& pose);
+  /// Gives block b new node positions (prescribed deformation).
+  void deform(int b, std::vector<Vec3> points);
+
+  /// Assembles all blocks. Throws MeshError for a failed cut, and for orphans unless
+  /// options.allow_orphans (then they are listed in the result).
+  Assembly assemble(const AssemblyOptions& options);
+
+ private:
+  std::vector<Mesh> meshes_;
+  std::vector<BlockSpec> specs_;
+  std::vector<std::vector<Vec3>> reference_;
+  std::vector<CellLocator> locators_;
+  std::vector<std::vector<Index>> previous_point_hosts_;  ///< per block: its cut's point hosts
+  std::vector<std::vector<Index>> previous_host_;         ///< per block, per cell: last host
+};
+
+/// Cells of each status in one block.
+StatusCounts count_status(const std::vector<CellStatus>& status);
+
+}  // namespace flapsim::cfd::overset

@@ -1,0 +1,163 @@
+// Overset assembly: no orphans, every fringe cell interpolated, linear stencils exact for linear
+// fields, for one and two moving bodies and for nested layers, over many steps of motion.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+#include "flapsim/core/error.hpp"
+
+using namespace flapsim::cfd;
+using overset::CellStatus;
+
+namespace {
+
+double linear_field(const mesh::Vec3& x) { return 1.5 - 2.0 * x.x() + 0.7 * x.y() + 0.3 * x.z(); }
+
+// Invariants of a good assembly.
+void expect_consistent(const overset::OversetGrid& grid, const overset::Assembly& a, bool linear) {
+  EXPECT_TRUE(a.orphans.empty());
+  std::size_t n_fringe = 0;
+  for (int b = 0; b < grid.n_blocks(); ++b) n_fringe += static_cast<std::size_t>(a.counts[static_cast<std::size_t>(b)].fringe);
+  ASSERT_EQ(a.stencils.size(), n_fringe);
+  for (std::size_t s = 0; s < a.stencils.size(); ++s) {
+    const int rb = a.stencils.receiver_block[s], db = a.stencils.donor_block[s];
+    const mesh::Index rc = a.stencils.receiver_cell[s];
+    EXPECT_EQ(a.status[static_cast<std::size_t>(rb)][static_cast<std::size_t>(rc)], CellStatus::fringe);
+    EXPECT_NE(rb, db);
+    double sum = 0.0, value = 0.0;
+    for (mesh::Index k = a.stencils.offsets[s]; k < a.stencils.offsets[s + 1]; ++k) {
+      const mesh::Index d = a.stencils.donor_cells[static_cast<std::size_t>(k)];
+      EXPECT_NE(a.status[static_cast<std::size_t>(db)][static_cast<std::size_t>(d)], CellStatus::hidden);
+      const double w = a.stencils.weights[static_cast<std::size_t>(k)];
+      sum += w;
+      value += w * linear_field(grid.mesh(db).cell_centroid(d));
+      if (!linear) {
+        EXPECT_GT(w, 0.0);
+      }
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+    if (linear) {
+      EXPECT_NEAR(value, linear_field(grid.mesh(rb).cell_centroid(rc)), 1e-11);
+    }
+  }
+  // Hidden cells never touch active cells of their own block: fringe cells separate them.
+  for (int b = 0; b < grid.n_blocks(); ++b) {
+    const auto& m = grid.mesh(b);
+    const auto& st = a.status[static_cast<std::size_t>(b)];
+    for (mesh::Index f = 0; f < m.n_internal_faces(); ++f) {
+      const auto s0 = st[static_cast<std::size_t>(m.face_owner(f))], s1 = st[static_cast<std::size_t>(m.face_neighbour(f))];
+      EXPECT_FALSE((s0 == CellStatus::hidden && s1 == CellStatus::active) ||
+                   (s1 == CellStatus::hidden && s0 == CellStatus::active));
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Assembly, CircleInABoxHasNoOrphansAndLinearStencilsAreExact) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 80));
+  meshes.push_back(fixtures::o_grid(0.15, 0.5, 96, 24));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.08)});
+  const auto a = grid.assemble({});
+  expect_consistent(grid, a, true);
+  EXPECT_GT(a.counts[0].hidden, 0);
+  EXPECT_GT(a.counts[0].fringe, 0);
+  EXPECT_EQ(a.counts[1].fringe, 96);  // the outermost ring
+  EXPECT_EQ(a.linear_fallbacks, 0);
+  overset::AssemblyOptions idw;
+  idw.scheme = overset::InterpolationScheme::inverse_distance;
+  expect_consistent(grid, grid.assemble(idw), false);
+}
+
+TEST(Assembly, TwoMovingBodiesStayConsistentOverManySteps) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 100));
+  meshes.push_back(fixtures::o_grid(0.08, 0.25, 64, 16, mesh::Vec3(-0.4, 0.0, 0)));
+  meshes.push_back(fixtures::o_grid(0.08, 0.25, 64, 16, mesh::Vec3(0.4, 0.0, 0)));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.04),
+                                                fixtures::child_of(0, 0.04)});
+  mesh::PrescribedRigidMotion left, right;
+  left.translation[1] = {0.0, 0.3, 0.5, 0.0, 0.0};
+  left.angle = {0.0, 1.0, 0.5, 0.0, 0.0};
+  left.pivot = mesh::Vec3(-0.4, 0.0, 0);
+  right.translation[0] = {0.0, 0.0, 0.0, 0.0, -0.05};
+  right.angle = {0.0, 0.0, 0.0, 0.0, -2.0};
+  right.pivot = mesh::Vec3(0.45, 0.05, 0);  // rotates about an off-centre point
+  long cold_steps = 0, warm_steps = 0;
+  for (int step = 0; step <= 30; ++step) {
+    const double t = 0.05 * step;
+    grid.set_pose(1, left.pose(t));
+    grid.set_pose(2, right.pose(t));
+    const auto a = grid.assemble({});
+    expect_consistent(grid, a, true);
+    (step == 0 ? cold_steps : warm_steps) += a.search.steps / std::max(1L, a.search.walks) ;
+    if (step == 0) warm_steps = 0;
+  }
+  // Warm starts from last step's hosts make the average walk shorter than the first (cold) one.
+  EXPECT_LT(warm_steps / 30.0, static_cast<double>(cold_steps));
+}
+
+TEST(Assembly, NestedLayersLikeTheVehicleTopology) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 50));
+  meshes.push_back(fixtures::box_2d("transition", 0.45, 60));  // no wall: a "solid" block seed
+  meshes.push_back(fixtures::o_grid(0.08, 0.25, 80, 20, mesh::Vec3(0.02, 0.01, 0)));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.08, ""),
+                                                fixtures::child_of(1, 0.03)});
+  const auto a = grid.assemble({});
+  expect_consistent(grid, a, true);
+  // The transition block is cut by the body and cuts the background.
+  EXPECT_GT(a.counts[1].hidden, 0);
+  EXPECT_GT(a.counts[0].hidden, 0);
+  mesh::PrescribedRigidMotion m;
+  m.angle = {0.0, 0.5, 1.0, 0.0, 0.0};
+  m.translation[0] = {0.0, 0.1, 1.0, 0.0, 0.0};
+  for (double t : {0.1, 0.2, 0.3}) {
+    grid.set_pose(2, m.pose(t));
+    expect_consistent(grid, grid.assemble({}), true);
+  }
+}
+
+TEST(Assembly, PlateWingIn3DHasNoOrphans) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_3d("background", 1.0, 30));
+  meshes.push_back(fixtures::plate_block(0.5, 24, 0.5, 0.08, 0.5));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.1)});
+  mesh::PrescribedRigidMotion pitch;
+  pitch.angle = {0.0, 0.6, 1.0, 0.0, 0.0};
+  pitch.axis = mesh::Vec3::UnitZ();
+  for (double t : {0.0, 0.1, 0.2}) {
+    grid.set_pose(1, pitch.pose(t));
+    const auto a = grid.assemble({});
+    expect_consistent(grid, a, true);
+    EXPECT_GT(a.counts[0].hidden, 0);
+  }
+}
+
+TEST(Assembly, OrphansAreReportedWithLocationOrRefused) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 20));  // coarse: overlap too thin
+  meshes.push_back(fixtures::o_grid(0.27, 0.3, 64, 3));  // a thin ring: the fringe falls in the body
+  auto spec = fixtures::child_of(0, 0.02);
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, spec});
+  try {
+    (void)grid.assemble({});
+    FAIL() << "expected orphans";
+  } catch (const flapsim::MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("orphan"), std::string::npos) << e.what();
+  }
+  overset::AssemblyOptions allow;
+  allow.allow_orphans = true;
+  const auto a = grid.assemble(allow);
+  ASSERT_FALSE(a.orphans.empty());
+  EXPECT_FALSE(a.orphans.front().reason.empty());
+  EXPECT_LT(a.orphans.front().location.norm(), 1.0);
+}
+
+TEST(Assembly, BadTopologyIsAConfigError) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 10));
+  meshes.push_back(fixtures::o_grid(0.15, 0.3, 16, 4));
+  EXPECT_THROW(overset::OversetGrid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(1, 0.1)}),
+               flapsim::ConfigError);
+}
