@@ -7,3 +7,7 @@ add_executable(flapsim_bench_mav bench_mav.cpp)
 target_include_directories(flapsim_bench_mav PRIVATE ${PROJECT_SOURCE_DIR}/tests/mav)
 target_link_libraries(flapsim_bench_mav PRIVATE flapsim flapsim_warnings benchmark::benchmark mujoco::mujoco)
 target_compile_definitions(flapsim_bench_mav PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Overset assembly at the size of Table 4.3 (issue 4).
+add_executable(flapsim_bench_overset bench_overset.cpp)
+target_link_libraries(flapsim_bench_overset PRIVATE flapsim_cfd flapsim_warnings benchmark::benchmark)

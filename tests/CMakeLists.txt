@@ -32,5 +32,13 @@ function(flapsim_cfd_test_module name)
   flapsim_test_module(${name} ${ARGN})
   target_link_libraries(flapsim_${name}_tests PRIVATE flapsim_cfd)
 endfunction()
-flapsim_cfd_test_module(cfd_mesh cfd/mesh/test_mesh_geometry.cpp)
-flapsim_cfd_test_module(cfd_io_lib cfd/io/test_gmsh.cpp)
+flapsim_cfd_test_module(cfd_mesh cfd/mesh/test_mesh_geometry.cpp cfd/mesh/test_renumbering.cpp
+  cfd/mesh/test_motion.cpp)
+flapsim_cfd_test_module(cfd_io_lib cfd/io/test_gmsh.cpp cfd/io/test_cgns.cpp)
+# test_cgns.cpp writes a structured zone through the CGNS library itself.
+target_link_libraries(flapsim_cfd_io_lib_tests PRIVATE ${CGNS_LIBRARY})
+flapsim_cfd_test_module(cfd_generate cfd/generate/test_generators.cpp)
+flapsim_cfd_test_module(cfd_io_text cfd/io/test_fluent.cpp cfd/io/test_plot3d.cpp
+  cfd/io/test_vtk_legacy.cpp cfd/io/test_vtu.cpp cfd/io/test_tecplot.cpp)
+flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
+  cfd/overset/test_hole_cutting.cpp cfd/overset/test_assembly.cpp)

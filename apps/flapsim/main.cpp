@@ -14,17 +14,24 @@ int main(int argc, char** argv) {
   logger->set_pattern("flapsim: %^%l%$: %v");
   spdlog::set_default_logger(logger);
 
-  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics)"};
+  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics; meshes and overset grids for the CFD tier)"};
   app.set_version_flag("--version", flapsim::io::version());
   app.require_subcommand(1);
   flapsim::cli::register_wing(app);
   flapsim::cli::register_mav(app);
   flapsim::cli::register_sweep(app);
   flapsim::cli::register_plot(app);
+  flapsim::cli::register_mesh(app);
   // --quiet lowers the log level before any callback runs.
   app.parse_complete_callback([&app] {
-    for (auto* sub : app.get_subcommands())
-      if (sub->get_option("--quiet")->as<bool>()) spdlog::set_level(spdlog::level::warn);
+    // The selected subcommand chain (e.g. mesh -> assemble): any level's --quiet counts.
+    for (CLI::App* level = &app; level != nullptr;) {
+      const auto subs = level->get_subcommands();
+      level = subs.empty() ? nullptr : subs.front();
+      if (level == nullptr) break;
+      if (const auto* q = level->get_option_no_throw("--quiet"); q != nullptr && q->as<bool>())
+        spdlog::set_level(spdlog::level::warn);
+    }
   });
   // CLI11 reports a misspelt subcommand only as "A subcommand is required": name it.
   const auto known = [&app](const char* name) {
@@ -33,7 +40,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, mav, sweep, plot)\n",
+    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, mav, sweep, plot, mesh)\n",
                  argv[1]);
     return 1;
   }

@@ -141,3 +141,43 @@ flapsim_cli_test(mav_plot_writes_path_and_animation 0 [[^$]]
   --pre "${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set time.end=0.02s --quiet --out @TMP@/run"
   --check [[test -s @TMP@/run/plots/path.png && test -s @TMP@/run/plots/flight.gif && test -s @TMP@/run/plots/body_attitude.png]]
   -- ${FLAPSIM} plot @TMP@/run --quiet)
+
+# --- mesh (issue 4) ---------------------------------------------------------------------------
+set(MESHES ${PROJECT_SOURCE_DIR}/tests/data/mesh)
+set(CFD ${PROJECT_SOURCE_DIR}/cases/cfd)
+flapsim_cli_test(mesh_info_reports_cells_and_patches 0 [[^$]]
+  --stdout [[^block .*3D, .* cells]] --stdout [[^  +hexa +1]] --stdout [[^  +prism +1]]
+  -- ${FLAPSIM} mesh info ${MESHES}/mixed_cells_v41.msh)
+flapsim_cli_test(mesh_info_fluent 0 [[^$]] --stdout [[^block .*2D, .* 4 cells]]
+  -- ${FLAPSIM} mesh info ${MESHES}/fluent_2d_quads.msh)
+flapsim_cli_test(mesh_info_unknown_extension 1 [[^flapsim: error: .*\.yaml: unknown mesh file extension]]
+  -- ${FLAPSIM} mesh info ${CFD}/overset_moving_cylinder.yaml)
+flapsim_cli_test(mesh_info_truncated_file_names_it 1 [[^flapsim: error: .*cut\.vtk]]
+  --pre "head -c 300 ${MESHES}/vtk_legacy_mixed.vtk > @TMP@/cut.vtk"
+  -- ${FLAPSIM} mesh info @TMP@/cut.vtk)
+flapsim_cli_test(mesh_convert_gmsh_to_vtu_and_back 0 [[wrote]]
+  --check "${FLAPSIM} mesh info @TMP@/m.vtu | grep -q 'hexa  *1' && ${FLAPSIM} mesh convert @TMP@/m.vtu @TMP@/m.cgns -q && ${FLAPSIM} mesh info @TMP@/m.cgns | grep -q 'prism  *1'"
+  -- ${FLAPSIM} mesh convert ${MESHES}/mixed_cells_v41.msh @TMP@/m.vtu)
+flapsim_cli_test(mesh_convert_renumber_reports_bandwidth 0 [[half-bandwidth [0-9]+ -> [0-9]+]]
+  -- ${FLAPSIM} mesh convert ${MESHES}/plot3d_two_blocks.xyz @TMP@/p.vtu --renumber)
+flapsim_cli_test(mesh_assemble_moving_cylinder 0 [[0 orphans]]
+  --check [[test -s @TMP@/run/background.pvd && test -s @TMP@/run/cylinder_00003.vtu && test $(wc -l < @TMP@/run/assembly.csv) -eq 5 && grep -q '"status": "ok"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run)
+flapsim_cli_test(mesh_assemble_nested_layers 0 [[transition: [1-9][0-9]* hidden]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_nested_ellipse.yaml --out @TMP@/run --time 0 --time 0.3)
+flapsim_cli_test(mesh_assemble_plate_wing_3d 0 [[0 orphans]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_plate_wing.yaml --out @TMP@/run --time 0.25)
+flapsim_cli_test(mesh_assemble_orphans_fail_and_keep_results 1
+  [[^flapsim: error: assembly at t = 0 s: [0-9]+ orphan cell\(s\).*block 'background']]
+  --check [[test -s @TMP@/run/background_00000.vtu && grep -q '"status": "failed"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run --time 0
+     --set blocks.cylinder.generate.radius=0.23 --set blocks.cylinder.transition_width=0.001)
+flapsim_cli_test(mesh_assemble_leaving_the_background_fails 1
+  [[^flapsim: error: assembly at t = 0 s: hole cutting: block 'cylinder' reaches outside block 'background']]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run --time 0
+     --set "blocks.cylinder.generate.centre=[0.7, 0]")
+flapsim_cli_test(mesh_assemble_unknown_key_is_named 1 [[unknown key 'blocks\.cylinder\.transition_widht'.*known here: .*transition_width]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run
+     --set blocks.cylinder.transition_widht=0.01)
+flapsim_cli_test(mesh_assemble_bad_parent_is_named 1 [[blocks\.cylinder\.parent.*'nowhere' is not a block]]
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run --set blocks.cylinder.parent=nowhere)

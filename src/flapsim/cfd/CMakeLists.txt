@@ -10,8 +10,27 @@ add_library(flapsim_cfd
   mesh/element_block.cpp
   mesh/mesh.cpp
   mesh/structured.cpp
+  mesh/renumbering.cpp
+  mesh/motion.cpp
+  overset/donor_search.cpp
+  overset/stencil.cpp
+  overset/hole_cutting.cpp
+  overset/assembly.cpp
   io/gmsh_session.cpp
   io/gmsh_reader.cpp
+  io/cgns_io.cpp
+  generate/box.cpp
+  generate/o_grid.cpp
+  generate/plate_wing.cpp
+  io/fluent_reader.cpp
+  io/plot3d_reader.cpp
+  io/vtk_cells.cpp
+  io/vtk_legacy.cpp
+  io/vtu.cpp
+  io/tecplot_writer.cpp
+  io/mesh_file.cpp
+  overset_case.cpp
+  io/assembly_run.cpp
 )
 target_link_libraries(flapsim_cfd
   PUBLIC flapsim

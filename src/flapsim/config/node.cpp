@@ -220,6 +220,57 @@ std::vector<std::array<double, 3>> Node::triple_list(const std::string& key,
   return out;
 }
 
+std::vector<double> Node::vector_or(const std::string& key, const units::Dimension& dim,
+                                    std::size_t n, const std::vector<double>& fallback) const {
+  YAML::Node y = get(key);
+  if (!y.IsDefined() || y.IsNull()) {
+    record(key, fallback, dim.si);
+    return fallback;
+  }
+  if (!y.IsSequence() || y.size() != n) fail(key, fmt::format("expected a list of {} values", n));
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      out[i] = units::to_si(y[i].as<std::string>(), dim);
+    } catch (const std::exception& e) {
+      fail(key, fmt::format("item {}: {}", i + 1, e.what()));
+    }
+  }
+  record(key, out, dim.si);
+  return out;
+}
+
+std::vector<int> Node::integers(const std::string& key, std::size_t n, int min, int max) const {
+  YAML::Node y = get(key);
+  if (!y.IsDefined() || y.IsNull()) fail(key, fmt::format("required list of {} integers is missing", n));
+  if (!y.IsSequence() || y.size() != n) fail(key, fmt::format("expected a list of {} integers", n));
+  std::vector<int> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      out[i] = y[i].as<int>();
+    } catch (const YAML::Exception&) {
+      fail(key, fmt::format("item {}: '{}' is not an integer", i + 1, y[i].as<std::string>("")));
+    }
+    if (out[i] < min || out[i] > max)
+      fail(key, fmt::format("item {}: {} is outside [{}, {}]", i + 1, out[i], min, max));
+  }
+  record(key, out);
+  return out;
+}
+
+std::size_t Node::list_size(const std::string& key) const {
+  if (!yaml_.IsMap()) return 0;
+  const YAML::Node n = yaml_[key];
+  return n.IsDefined() && n.IsSequence() ? n.size() : 0;
+}
+
+std::vector<std::string> Node::keys() const {
+  std::vector<std::string> out;
+  if (!yaml_.IsMap()) return out;
+  for (const auto& kv : yaml_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
 int Node::integer_or(const std::string& key, int fallback, int min, int max) const {
   YAML::Node n = get(key);
   int v = fallback;

@@ -68,6 +68,16 @@ class Node {
   /// A list of [a, b, c] triples of quantities (e.g. points), converted to SI.
   std::vector<std::array<double, 3>> triple_list(const std::string& key,
                                                  const units::Dimension& dim) const;
+  /// A list of `n` quantities [a, b, ...] (a point, an extent), converted to SI; `fallback` if
+  /// the key is absent.
+  std::vector<double> vector_or(const std::string& key, const units::Dimension& dim, std::size_t n,
+                                const std::vector<double>& fallback) const;
+  /// A list of `n` integers, each in [min, max].
+  std::vector<int> integers(const std::string& key, std::size_t n, int min, int max) const;
+  /// Number of items of a list value (0 if absent or not a list).
+  std::size_t list_size(const std::string& key) const;
+  /// Child keys of this mapping in file order (for sections keyed by user-chosen names).
+  std::vector<std::string> keys() const;
   int integer_or(const std::string& key, int fallback, int min, int max) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;

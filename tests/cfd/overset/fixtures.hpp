@@ -46,22 +46,9 @@ inline Mesh box_3d(const std::string& name, double half, int n) {
 /// Body-fitted wing block: a box of n^3 hexes, half-size `half`, with the cells of a thin
 /// plate (|x| < chord/2, |y| < t/2, |z| < span/2) removed; patches "outer" and "wall".
 inline Mesh plate_block(double half, int n, double chord, double t, double span) {
-  auto b = mesh::structured_block("wing", n + 1, n + 1, n + 1, [&](int i, int j, int k) {
-    return Vec3(-half + 2.0 * half * i / n, -half + 2.0 * half * j / n, -half + 2.0 * half * k / n);
-  });
-  mesh::rename_patches(b, {"imin", "imax", "jmin", "jmax", "kmin", "kmax"}, "outer");
-  std::vector<Vec3> centre(static_cast<std::size_t>(b.n_cells()));
-  for (mesh::Index c = 0; c < b.n_cells(); ++c) {
-    Vec3 x = Vec3::Zero();
-    for (mesh::Index i = b.cell_node_offsets[c]; i < b.cell_node_offsets[c + 1]; ++i)
-      x += b.points[static_cast<std::size_t>(b.cell_nodes[static_cast<std::size_t>(i)])];
-    centre[static_cast<std::size_t>(c)] = x / 8.0;
-  }
-  mesh::keep_cells(b, [&](mesh::Index c) {
-    const Vec3& x = centre[static_cast<std::size_t>(c)];
-    return !(std::abs(x.x()) < chord / 2 && std::abs(x.y()) < t / 2 && std::abs(x.z()) < span / 2);
-  }, "wall");
-  return Mesh::from_elements(b);
+  const Vec3 body(chord / 2, t / 2, span / 2);
+  return Mesh::from_elements(mesh::carved_box_block("wing", Vec3::Constant(-half), Vec3::Constant(half),
+                                                    {n, n, n}, -body, body));
 }
 
 inline overset::BlockSpec child_of(int parent, double d0, std::string wall = "wall") {

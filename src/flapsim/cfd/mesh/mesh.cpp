@@ -421,10 +421,16 @@ void Mesh::build_cell_faces() {
   std::partial_sum(cell_face_offsets_.begin(), cell_face_offsets_.end(), cell_face_offsets_.begin());
   cell_faces_.assign(static_cast<std::size_t>(cell_face_offsets_.back()), 0);
   std::vector<Index> fill(cell_face_offsets_.begin(), cell_face_offsets_.end() - 1);
+  cell_neighbours_.assign(cell_faces_.size(), -1);
   for (Index f = 0; f < n_faces(); ++f) {
-    cell_faces_[static_cast<std::size_t>(fill[static_cast<std::size_t>(face_owner_[f])]++)] = f;
-    if (f < n_internal_faces_)
-      cell_faces_[static_cast<std::size_t>(fill[static_cast<std::size_t>(face_neighbour_[f])]++)] = f;
+    const auto k = static_cast<std::size_t>(fill[static_cast<std::size_t>(face_owner_[f])]++);
+    cell_faces_[k] = f;
+    if (f < n_internal_faces_) {
+      cell_neighbours_[k] = face_neighbour_[f];
+      const auto l = static_cast<std::size_t>(fill[static_cast<std::size_t>(face_neighbour_[f])]++);
+      cell_faces_[l] = f;
+      cell_neighbours_[l] = face_owner_[f];
+    }
   }
 }
 
@@ -525,6 +531,17 @@ void Mesh::move_points(std::vector<Vec3> points) {
   update_geometry();
 }
 
+void Mesh::move_points_rigidly(std::vector<Vec3> points, const Eigen::Matrix3d& rotation,
+                               const Vec3& translation) {
+  if (points.size() != points_.size())
+    throw MeshError(fmt::format("mesh '{}': move_points_rigidly got {} points for {}", name_,
+                                points.size(), points_.size()));
+  points_ = std::move(points);
+  for (auto& x : face_centroids_) x = rotation * x + translation;
+  for (auto& s : face_area_vectors_) s = rotation * s;
+  for (auto& x : cell_centroids_) x = rotation * x + translation;
+}
+
 void Mesh::renumber_cells(std::span<const Index> new_index) {
   const Index nc = n_cells();
   if (static_cast<Index>(new_index.size()) != nc)
@@ -568,7 +585,7 @@ void Mesh::renumber_cells(std::span<const Index> new_index) {
 std::size_t Mesh::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(points_) + bytes(cell_types_) + bytes(cell_node_offsets_) + bytes(cell_nodes_) +
-         bytes(cell_face_offsets_) + bytes(cell_faces_) + bytes(face_node_offsets_) +
+         bytes(cell_face_offsets_) + bytes(cell_faces_) + bytes(cell_neighbours_) + bytes(face_node_offsets_) +
          bytes(face_nodes_) + bytes(face_owner_) + bytes(face_neighbour_) +
          bytes(cell_centroids_) + bytes(cell_volumes_) + bytes(face_centroids_) +
          bytes(face_area_vectors_);

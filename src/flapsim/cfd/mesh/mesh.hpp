@@ -57,6 +57,12 @@ class Mesh {
     return {cell_faces_.data() + cell_face_offsets_[c],
             static_cast<std::size_t>(cell_face_offsets_[c + 1] - cell_face_offsets_[c])};
   }
+  /// The cell across each of cell_faces(c), in the same order (-1 for boundary faces): cell
+  /// adjacency without a second indirection through the face arrays (walks, flood fills).
+  std::span<const Index> cell_neighbours(Index c) const {
+    return {cell_neighbours_.data() + cell_face_offsets_[c],
+            static_cast<std::size_t>(cell_face_offsets_[c + 1] - cell_face_offsets_[c])};
+  }
   std::span<const Index> face_nodes(Index f) const {
     return {face_nodes_.data() + face_node_offsets_[f],
             static_cast<std::size_t>(face_node_offsets_[f + 1] - face_node_offsets_[f])};
@@ -90,6 +96,11 @@ class Mesh {
 
   /// Replaces the node positions (same count) and recomputes the geometry.
   void move_points(std::vector<Vec3> points);
+  /// Replaces the node positions by their image under x -> rotation x + translation (the caller
+  /// guarantees it) and maps the geometry instead of recomputing it: a rigidly moving block's
+  /// update costs a few matrix-vector products per cell (volumes do not change).
+  void move_points_rigidly(std::vector<Vec3> points, const Eigen::Matrix3d& rotation,
+                           const Vec3& translation);
   /// Recomputes centroids, volumes, area vectors from the points.
   void update_geometry();
 
@@ -119,6 +130,7 @@ class Mesh {
   std::vector<Index> cell_nodes_;
   std::vector<Index> cell_face_offsets_{0};
   std::vector<Index> cell_faces_;
+  std::vector<Index> cell_neighbours_;  ///< parallel to cell_faces_
   std::vector<Index> face_node_offsets_{0};
   std::vector<Index> face_nodes_;
   std::vector<Index> face_owner_;

@@ -32,10 +32,8 @@ std::vector<Index> breadth_first_order(const Mesh& mesh, Index seed) {
       start(next_unvisited);
     }
     const Index c = old_of[head++];
-    for (Index f : mesh.cell_faces(c)) {
-      const Index nb = mesh.across(f, c);
+    for (Index nb : mesh.cell_neighbours(c))
       if (nb >= 0 && new_index[static_cast<std::size_t>(nb)] < 0) start(nb);
-    }
   }
   return new_index;
 }

@@ -93,3 +93,28 @@ ElementBlock structured_block(std::string name, int ni, int nj, int nk,
 }
 
 }  // namespace flapsim::cfd::mesh
+
+namespace flapsim::cfd::mesh {
+
+ElementBlock carved_box_block(std::string name, const Vec3& lo, const Vec3& hi,
+                              const std::array<int, 3>& n, const Vec3& body_lo,
+                              const Vec3& body_hi) {
+  if (n[0] < 1 || n[1] < 1 || n[2] < 1 || !((hi - lo).array() > 0.0).all())
+    throw MeshError(fmt::format("carved box '{}': needs positive extents and cell counts", name));
+  const Vec3 h = (hi - lo).cwiseQuotient(Vec3(n[0], n[1], n[2]));
+  ElementBlock b = structured_block(std::move(name), n[0] + 1, n[1] + 1, n[2] + 1,
+                                    [&](int i, int j, int k) {
+                                      return Vec3(lo.x() + h.x() * i, lo.y() + h.y() * j,
+                                                  lo.z() + h.z() * k);
+                                    });
+  rename_patches(b, {"imin", "imax", "jmin", "jmax", "kmin", "kmax"}, "outer");
+  // Cell (i, j, k) is number i + n0 (j + n1 k) in structured_block's order.
+  keep_cells(b, [&](Index c) {
+    const int i = c % n[0], j = (c / n[0]) % n[1], k = c / (n[0] * n[1]);
+    const Vec3 x = lo + Vec3((i + 0.5) * h.x(), (j + 0.5) * h.y(), (k + 0.5) * h.z());
+    return !((x.array() > body_lo.array()).all() && (x.array() < body_hi.array()).all());
+  }, "wall");
+  return b;
+}
+
+}  // namespace flapsim::cfd::mesh

@@ -4,6 +4,7 @@
 /// backgrounds and the large benchmark blocks. Written by hand because it is index arithmetic
 /// (no library is needed to number the cells of a logically rectangular block).
 
+#include <array>
 #include <functional>
 
 #include "flapsim/cfd/mesh/element_block.hpp"
@@ -19,5 +20,17 @@ ElementBlock structured_block(std::string name, int ni, int nj, int nk, std::vec
 /// Same, with point (i, j, k) = position(i, j, k).
 ElementBlock structured_block(std::string name, int ni, int nj, int nk,
                               const std::function<Vec3(int, int, int)>& position);
+
+}  // namespace flapsim::cfd::mesh
+
+namespace flapsim::cfd::mesh {
+
+/// Hexahedral body-fitted block without a mesh generator: the box [lo, hi] of n cells per
+/// axis (patch "outer", the overset outer boundary) with the cells whose centres fall inside
+/// the box [body_lo, body_hi] removed (their exposed faces form patch "wall"). A thin plate wing
+/// of the Chapter 4 cases, resolved to the staircase of the block's cells.
+ElementBlock carved_box_block(std::string name, const Vec3& lo, const Vec3& hi,
+                              const std::array<int, 3>& n, const Vec3& body_lo,
+                              const Vec3& body_hi);
 
 }  // namespace flapsim::cfd::mesh

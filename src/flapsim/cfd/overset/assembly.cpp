@@ -60,6 +60,7 @@ OversetGrid::OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs)
     if (s.fringe_layers < 1 || s.fringe_layers > 4)
       throw ConfigError(fmt::format("block '{}': fringe_layers = {} (1..4)",
                                     meshes_[static_cast<std::size_t>(b)].name(), s.fringe_layers));
+    if (b > 127) throw ConfigError("overset grid: at most 128 blocks");
     if (meshes_[static_cast<std::size_t>(b)].dimension() != meshes_[0].dimension())
       throw MeshError(fmt::format("block '{}' is {}D in a {}D case", meshes_[static_cast<std::size_t>(b)].name(),
                                   meshes_[static_cast<std::size_t>(b)].dimension(), meshes_[0].dimension()));
@@ -70,24 +71,69 @@ OversetGrid::OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs)
   }
   // The locators point into meshes_, which never reallocates after this.
   for (const auto& m : meshes_) locators_.emplace_back(m);
+  for (const auto& m : meshes_) hint_.emplace_back(static_cast<std::size_t>(m.n_cells()), -1);
+  for (const auto& m : meshes_) queued_.emplace_back(static_cast<std::size_t>(m.n_cells()), 0);
   previous_point_hosts_.resize(meshes_.size());
+  poses_.resize(meshes_.size());
 }
 
 void OversetGrid::set_pose(int b, const mesh::RigidPose& pose) {
   auto& m = meshes_[static_cast<std::size_t>(b)];
-  m.move_points(mesh::moved_points(reference_[static_cast<std::size_t>(b)], pose));
+  auto& current = poses_[static_cast<std::size_t>(b)];
+  // Nodes from the reference configuration (no drift); the geometry by the step's rigid map
+  // x_new = R_d x_cur + t_d, R_d = R_new R_cur^T.
+  const mesh::Mat3 r_d = pose.rotation * current.rotation.transpose();
+  const Vec3 t_d = pose.pivot + pose.translation + pose.rotation * (current.pivot - pose.pivot) -
+                   r_d * (current.pivot + current.translation);
+  m.move_points_rigidly(mesh::moved_points(reference_[static_cast<std::size_t>(b)], pose), r_d, t_d);
+  current = pose;
   locators_[static_cast<std::size_t>(b)].moved(pose, false);
 }
 
 void OversetGrid::deform(int b, std::vector<Vec3> points) {
+  poses_[static_cast<std::size_t>(b)] = mesh::RigidPose{};
   meshes_[static_cast<std::size_t>(b)].move_points(std::move(points));
   locators_[static_cast<std::size_t>(b)].moved(mesh::RigidPose{}, true);
 }
 
+void OversetGrid::forget_history() {
+  for (auto& h : previous_point_hosts_) h.clear();
+  for (auto& h : previous_host_) std::fill(h.begin(), h.end(), -1);
+}
+
+std::size_t OversetGrid::memory_bytes() const {
+  std::size_t b = 0;
+  for (const auto& m : meshes_) b += m.memory_bytes();
+  for (const auto& r : reference_) b += bytes(r);
+  for (const auto& h : previous_point_hosts_) b += bytes(h);
+  for (const auto& h : previous_host_) b += bytes(h);
+  for (const auto& h : hint_) b += bytes(h);
+  for (const auto& q : queued_) b += bytes(q);
+  return b;
+}
+
 Assembly OversetGrid::assemble(const AssemblyOptions& options) {
+  Assembly a;
+  assemble(options, a);
+  return a;
+}
+
+void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
   const auto t_start = Clock::now();
   const int nb = n_blocks();
-  Assembly a;
+  // Reuse a's storage (per-cell arrays of millions of cells: fresh allocations would be
+  // page-faulted in again at every time step).
+  a.stencils.receiver_block.clear();
+  a.stencils.receiver_cell.clear();
+  a.stencils.donor_block.clear();
+  a.stencils.offsets.assign(1, 0);
+  a.stencils.donor_cells.clear();
+  a.stencils.weights.clear();
+  a.orphans.clear();
+  a.counts.clear();
+  a.chained_donors = a.linear_fallbacks = a.cut_points = 0;
+  a.search = {};
+  a.timings = {};
   a.status.resize(static_cast<std::size_t>(nb));
   a.donor_block.resize(static_cast<std::size_t>(nb));
   for (int b = 0; b < nb; ++b) {
@@ -95,24 +141,20 @@ Assembly OversetGrid::assemble(const AssemblyOptions& options) {
     a.donor_block[static_cast<std::size_t>(b)].assign(static_cast<std::size_t>(mesh(b).n_cells()), -1);
   }
 
-  // 1. Every child cuts its parent. cut_by[b][c]: the child that hid parent cell c.
-  std::vector<std::vector<int>> cut_by(static_cast<std::size_t>(nb));
+  // 1. Every child cuts its parent.
   std::vector<CutResult> cuts(static_cast<std::size_t>(nb));
   auto t0 = Clock::now();
   for (int b = 1; b < nb; ++b) {
     const int p = spec(b).parent;
-    auto& cb = cut_by[static_cast<std::size_t>(p)];
-    if (cb.empty()) cb.assign(static_cast<std::size_t>(mesh(p).n_cells()), -1);
     CutResult r = cut_hole(options.method, mesh(p), locators_[static_cast<std::size_t>(p)], mesh(b),
                            spec(b).cut, previous_point_hosts_[static_cast<std::size_t>(b)]);
     auto& st = a.status[static_cast<std::size_t>(p)];
     for (Index c : r.hidden) {
-      if (cb[static_cast<std::size_t>(c)] >= 0 && cb[static_cast<std::size_t>(c)] != b)
-        throw MeshError(fmt::format("blocks '{}' and '{}' both cut cell {} of '{}': partially "
-                                    "overlapping blocks (Fig. 4.7c) are not supported",
-                                    mesh(cb[static_cast<std::size_t>(c)]).name(), mesh(b).name(), c, mesh(p).name()));
+      if (st[static_cast<std::size_t>(c)] == CellStatus::hidden)
+        throw MeshError(fmt::format("block '{}' and another block both cut cell {} of '{}': "
+                                    "partially overlapping blocks (Fig. 4.7c) are not supported",
+                                    mesh(b).name(), c, mesh(p).name()));
       st[static_cast<std::size_t>(c)] = CellStatus::hidden;
-      cb[static_cast<std::size_t>(c)] = b;
     }
     a.cut_points += r.points;
     previous_point_hosts_[static_cast<std::size_t>(b)] = r.point_hosts;
@@ -120,120 +162,121 @@ Assembly OversetGrid::assemble(const AssemblyOptions& options) {
   }
   a.timings.cut = seconds_since(t0);
 
-  // 2. Fringe layers: the parent's layer around each hole (with the child as donor block), the
-  // child's outermost layer at b_out (with the parent as donor block); more layers outward.
+  // 2. Fringe layers: the parent's layer around each hole (the child is its donor block), the
+  // child's outermost layer at b_out (the parent is its donor block); more layers outward.
   t0 = Clock::now();
-  struct Receiver {
-    int block;
-    Index cell;
-  };
-  std::vector<std::vector<Index>> fringe(static_cast<std::size_t>(nb));
+  auto& fringe = fringe_;
+  fringe.resize(static_cast<std::size_t>(nb));
+  for (auto& f : fringe) f.clear();
   auto mark = [&](int b, Index c, int donor) {
     auto& st = a.status[static_cast<std::size_t>(b)];
     if (st[static_cast<std::size_t>(c)] != CellStatus::active) return false;
     st[static_cast<std::size_t>(c)] = CellStatus::fringe;
-    a.donor_block[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)] = donor;
+    a.donor_block[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)] = static_cast<std::int8_t>(donor);
     fringe[static_cast<std::size_t>(b)].push_back(c);
     return true;
   };
-  // Parent side: non-hidden neighbours of hidden cells.
+  auto grow = [&](int b, std::vector<Index> layer, int layers, int donor) {
+    const Mesh& m = mesh(b);
+    for (int l = 1; l < layers; ++l) {
+      std::vector<Index> next;
+      for (Index c : layer)
+        for (Index n : m.cell_neighbours(c))
+          if (n >= 0 && mark(b, n, donor)) next.push_back(n);
+      layer = std::move(next);
+    }
+  };
   for (int b = 1; b < nb; ++b) {
     const int p = spec(b).parent;
     const Mesh& m = mesh(p);
     std::vector<Index> layer;
     for (Index c : cuts[static_cast<std::size_t>(b)].hidden)
-      for (Index f : m.cell_faces(c)) {
-        const Index n = m.across(f, c);
+      for (Index n : m.cell_neighbours(c))
         if (n >= 0 && mark(p, n, b)) layer.push_back(n);
-      }
-    for (int l = 1; l < spec(b).fringe_layers; ++l) {
-      std::vector<Index> next;
-      for (Index c : layer)
-        for (Index f : m.cell_faces(c)) {
-          const Index n = m.across(f, c);
-          if (n >= 0 && mark(p, n, b)) next.push_back(n);
-        }
-      layer = std::move(next);
-    }
+    grow(p, std::move(layer), spec(b).fringe_layers, b);
   }
-  // Child side: owners of b_out faces, then inward.
   for (int b = 1; b < nb; ++b) {
     const Mesh& m = mesh(b);
     const Patch& outer = m.patches()[static_cast<std::size_t>(m.find_patch(spec(b).cut.outer_patch))];
     std::vector<Index> layer;
     for (Index f = outer.start; f < outer.start + outer.size; ++f)
       if (mark(b, m.face_owner(f), spec(b).parent)) layer.push_back(m.face_owner(f));
-    for (int l = 1; l < spec(b).fringe_layers; ++l) {
-      std::vector<Index> next;
-      for (Index c : layer)
-        for (Index f : m.cell_faces(c)) {
-          const Index n = m.across(f, c);
-          if (n >= 0 && mark(b, n, spec(b).parent)) next.push_back(n);
-        }
-      layer = std::move(next);
-    }
+    grow(b, std::move(layer), spec(b).fringe_layers, spec(b).parent);
   }
   a.timings.fringe = seconds_since(t0);
 
-  // 3. Donor search. Good starts: last step's host; for the parent's layer the child cell owning
-  // the b_out face whose pushed point landed in the receiver; else the host of a neighbouring
-  // receiver (receivers are resolved breadth-first along their layer).
+  // 3. Donor search. Good starts: last step's host; for the parent's layer, the child cell that
+  // owns the b_out face whose pushed point landed in the receiver; else the host of a
+  // neighbouring receiver (receivers are resolved breadth-first along their layer).
   t0 = Clock::now();
-  std::vector<std::vector<Index>> host(static_cast<std::size_t>(nb));
-  std::vector<std::vector<Index>> face_hint(static_cast<std::size_t>(nb));
   for (int b = 1; b < nb; ++b) {
-    const int p = spec(b).parent;
-    auto& hint = face_hint[static_cast<std::size_t>(p)];
-    if (hint.empty()) hint.assign(static_cast<std::size_t>(mesh(p).n_cells()), -1);
+    auto& hint = hint_[static_cast<std::size_t>(spec(b).parent)];
     const auto& r = cuts[static_cast<std::size_t>(b)];
     for (std::size_t k = 0; k < r.point_hosts.size(); ++k)
       hint[static_cast<std::size_t>(r.point_hosts[k])] = mesh(b).face_owner(r.point_faces[k]);
   }
-  constexpr Index kNotReceiver = -2, kUnresolved = -3, kQueued = -4;
-  std::vector<std::pair<Index, Index>> queue;  // (receiver, walk start)
+  // resolved[b]: (receiver, host) in resolution order.
+  auto& resolved = resolved_;
+  resolved.resize(static_cast<std::size_t>(nb));
+  for (auto& r : resolved) r.clear();
+  auto& queue = queue_;  // (receiver, walk start)
   for (int b = 0; b < nb; ++b) {
     const Mesh& m = mesh(b);
-    auto& h = host[static_cast<std::size_t>(b)];
-    h.assign(static_cast<std::size_t>(m.n_cells()), kNotReceiver);
-    for (Index c : fringe[static_cast<std::size_t>(b)]) h[static_cast<std::size_t>(c)] = kUnresolved;
     auto& prev = previous_host_[static_cast<std::size_t>(b)];
-    const auto& hint = face_hint[static_cast<std::size_t>(b)];
+    auto& hint = hint_[static_cast<std::size_t>(b)];
     const auto& donor_of = a.donor_block[static_cast<std::size_t>(b)];
+    auto& queued = queued_[static_cast<std::size_t>(b)];  // all 0 between assemblies
+    auto& out = resolved[static_cast<std::size_t>(b)];
+    out.reserve(fringe[static_cast<std::size_t>(b)].size());
     for (Index root : fringe[static_cast<std::size_t>(b)]) {
-      if (h[static_cast<std::size_t>(root)] != kUnresolved) continue;
-      queue.assign(1, {root, hint.empty() ? -1 : hint[static_cast<std::size_t>(root)]});
-      h[static_cast<std::size_t>(root)] = kQueued;
+      if (queued[static_cast<std::size_t>(root)]) continue;
+      queue.assign(1, {root, -1});
+      queued[static_cast<std::size_t>(root)] = 1;
       for (std::size_t q = 0; q < queue.size(); ++q) {
         const auto [c, suggested] = queue[q];
         const int d = donor_of[static_cast<std::size_t>(c)];
-        Index start = prev[static_cast<std::size_t>(c)] >= 0 ? prev[static_cast<std::size_t>(c)] : suggested;
-        if (!hint.empty() && hint[static_cast<std::size_t>(c)] >= 0 && prev[static_cast<std::size_t>(c)] < 0)
-          start = hint[static_cast<std::size_t>(c)];
+        Index start = suggested;
+        if (hint[static_cast<std::size_t>(c)] >= 0) start = hint[static_cast<std::size_t>(c)];
+        if (prev[static_cast<std::size_t>(c)] >= 0) start = prev[static_cast<std::size_t>(c)];
         const Index found = locators_[static_cast<std::size_t>(d)].locate(m.cell_centroid(c), start, &a.search);
-        h[static_cast<std::size_t>(c)] = found;
         prev[static_cast<std::size_t>(c)] = found;
-        for (Index f : m.cell_faces(c)) {
-          const Index n = m.across(f, c);
-          if (n >= 0 && h[static_cast<std::size_t>(n)] == kUnresolved &&
+        hint[static_cast<std::size_t>(c)] = -1;  // scratch back to its resting state
+        out.emplace_back(c, found);
+        for (Index n : m.cell_neighbours(c)) {
+          if (n >= 0 && !queued[static_cast<std::size_t>(n)] &&
+              a.status[static_cast<std::size_t>(b)][static_cast<std::size_t>(n)] == CellStatus::fringe &&
               donor_of[static_cast<std::size_t>(n)] == d) {
-            h[static_cast<std::size_t>(n)] = kQueued;
-            queue.push_back({n, found >= 0 ? found : start});
+            queued[static_cast<std::size_t>(n)] = 1;
+            queue.emplace_back(n, found >= 0 ? found : start);
           }
         }
       }
     }
   }
+  for (int b = 0; b < nb; ++b)
+    for (Index c : fringe[static_cast<std::size_t>(b)]) queued_[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)] = 0;
+  // Hints set on cells that did not become receivers (red cells turned active) go back to -1.
+  for (int b = 1; b < nb; ++b)
+    for (Index h : cuts[static_cast<std::size_t>(b)].point_hosts)
+      hint_[static_cast<std::size_t>(spec(b).parent)][static_cast<std::size_t>(h)] = -1;
   a.timings.donors = seconds_since(t0);
 
   // 4. Stencils: the host and its active face neighbours; orphans where no valid host exists.
   t0 = Clock::now();
+  std::size_t n_receivers = 0;
+  for (const auto& r : resolved) n_receivers += r.size();
+  a.stencils.receiver_block.reserve(n_receivers);
+  a.stencils.receiver_cell.reserve(n_receivers);
+  a.stencils.donor_block.reserve(n_receivers);
+  a.stencils.offsets.reserve(n_receivers + 1);
+  a.stencils.donor_cells.reserve(7 * n_receivers);
+  a.stencils.weights.reserve(7 * n_receivers);
   std::vector<Vec3> donor_x;
   std::vector<double> w;
   for (int b = 0; b < nb; ++b) {
     const Mesh& m = mesh(b);
-    for (Index c : fringe[static_cast<std::size_t>(b)]) {
+    for (const auto& [c, hc] : resolved[static_cast<std::size_t>(b)]) {
       const int d = a.donor_block[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)];
-      const Index hc = host[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)];
       const auto& dst = a.status[static_cast<std::size_t>(d)];
       if (hc < 0 || dst[static_cast<std::size_t>(hc)] == CellStatus::hidden) {
         a.orphans.push_back({b, c, m.cell_centroid(c),
@@ -247,10 +290,8 @@ Assembly OversetGrid::assemble(const AssemblyOptions& options) {
       const Mesh& dm = mesh(d);
       const std::size_t first = a.stencils.donor_cells.size();
       a.stencils.donor_cells.push_back(hc);
-      for (Index f : dm.cell_faces(hc)) {
-        const Index n = dm.across(f, hc);
+      for (Index n : dm.cell_neighbours(hc))
         if (n >= 0 && dst[static_cast<std::size_t>(n)] == CellStatus::active) a.stencils.donor_cells.push_back(n);
-      }
       const std::size_t count = a.stencils.donor_cells.size() - first;
       donor_x.resize(count);
       w.resize(count);
@@ -266,7 +307,16 @@ Assembly OversetGrid::assemble(const AssemblyOptions& options) {
     }
   }
   a.timings.stencils = seconds_since(t0);
-  for (const auto& s : a.status) a.counts.push_back(count_status(s));
+  // Counts from the lists (a pass over every cell would cost more than the search itself).
+  a.counts.resize(static_cast<std::size_t>(nb));
+  for (int b = 1; b < nb; ++b)
+    a.counts[static_cast<std::size_t>(spec(b).parent)].hidden +=
+        static_cast<Index>(cuts[static_cast<std::size_t>(b)].hidden.size());
+  for (int b = 0; b < nb; ++b) {
+    auto& n = a.counts[static_cast<std::size_t>(b)];
+    n.fringe = static_cast<Index>(fringe[static_cast<std::size_t>(b)].size());
+    n.active = mesh(b).n_cells() - n.hidden - n.fringe;
+  }
   a.timings.total = seconds_since(t_start);
 
   if (!a.orphans.empty() && !options.allow_orphans) {
@@ -277,7 +327,6 @@ Assembly OversetGrid::assemble(const AssemblyOptions& options) {
         a.orphans.size(), o.cell, mesh(o.block).name(), o.location.x(), o.location.y(),
         o.location.z(), o.reason));
   }
-  return a;
 }
 
 }  // namespace flapsim::cfd::overset

@@ -9,6 +9,7 @@
 /// in the background, the vehicle topology of Sec. 3.5). Model/Data split: OversetGrid holds the
 /// blocks and their motion; assemble() returns an Assembly, the state of one time level.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,7 @@ struct AssemblyTimings {
 /// Result of one assembly.
 struct Assembly {
   std::vector<std::vector<CellStatus>> status;  ///< per block, per cell
-  std::vector<std::vector<int>> donor_block;    ///< per block, per cell: donor block or -1
+  std::vector<std::vector<std::int8_t>> donor_block;  ///< per block, per cell: donor block or -1
   Stencils stencils;
   std::vector<Orphan> orphans;
   std::vector<StatusCounts> counts;
@@ -99,14 +100,28 @@ class OversetGrid {
   /// Assembles all blocks. Throws MeshError for a failed cut, and for orphans unless
   /// options.allow_orphans (then they are listed in the result).
   Assembly assemble(const AssemblyOptions& options);
+  /// Same, reusing the storage of `data` (the time-stepping form: no per-step allocation of
+  /// per-cell arrays).
+  void assemble(const AssemblyOptions& options, Assembly& data);
+
+  /// Drops last step's hosts: the next assembly starts cold (as at the first time step).
+  void forget_history();
+  /// Bytes held by the meshes, their reference points and the warm-start data.
+  std::size_t memory_bytes() const;
 
  private:
   std::vector<Mesh> meshes_;
   std::vector<BlockSpec> specs_;
   std::vector<std::vector<Vec3>> reference_;
+  std::vector<mesh::RigidPose> poses_;  ///< current placement of each block
   std::vector<CellLocator> locators_;
   std::vector<std::vector<Index>> previous_point_hosts_;  ///< per block: its cut's point hosts
   std::vector<std::vector<Index>> previous_host_;         ///< per block, per cell: last host
+  std::vector<std::vector<Index>> hint_;  ///< per block, per cell: walk start (scratch, kept -1)
+  std::vector<std::vector<char>> queued_;  ///< per block, per cell: scratch of the donor BFS, kept 0
+  std::vector<std::vector<Index>> fringe_;  ///< scratch: fringe cells per block
+  std::vector<std::vector<std::pair<Index, Index>>> resolved_;  ///< scratch: (receiver, host)
+  std::vector<std::pair<Index, Index>> queue_;  ///< scratch: donor BFS queue
 };
 
 /// Cells of each status in one block.

@@ -1,6 +1,7 @@
 #include "flapsim/cfd/overset/donor_search.hpp"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <boost/geometry.hpp>
@@ -51,6 +52,13 @@ CellLocator::CellLocator(const Mesh& mesh) : mesh_(&mesh) {
   // around a non-convex obstacle and the tree takes over.
   const double diameter_cells = std::pow(static_cast<double>(mesh.n_cells()), 1.0 / mesh.dimension());
   max_steps_ = 100 + static_cast<long>(8.0 * diameter_cells);
+  // One absolute tolerance per mesh (a pow() per walk step would cost more than the step).
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& x : mesh.points()) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  tolerance_ = 1e-12 * (hi - lo).norm();
 }
 CellLocator::~CellLocator() = default;
 CellLocator::CellLocator(CellLocator&&) noexcept = default;
@@ -61,15 +69,17 @@ Index CellLocator::walk(const Vec3& x, Index start, long* steps) const {
   Index c = (start >= 0 && start < m.n_cells()) ? start : 0;
   for (long step = 0; step < max_steps_; ++step) {
     if (steps) ++*steps;
-    const double tol = 1e-10 * cell_size(m, c);
+    const double tol = tolerance_;
     double best = tol;
     Index best_next = -1;
     bool inside = true;
-    for (Index f : m.cell_faces(c)) {
-      const double d = outside_distance(m, c, f, x);
+    const auto faces = m.cell_faces(c);
+    const auto neighbours = m.cell_neighbours(c);
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const double d = outside_distance(m, c, faces[k], x);
       if (d <= tol) continue;
       inside = false;
-      const Index nb = m.across(f, c);
+      const Index nb = neighbours[k];
       if (nb >= 0 && d > best) {
         best = d;
         best_next = nb;

@@ -55,6 +55,7 @@ class CellLocator {
   Index locate_by_tree(const Vec3& x) const;
   const Mesh* mesh_;
   long max_steps_;
+  double tolerance_;  ///< absolute: 1e-12 of the mesh's bounding-box diagonal
   mesh::RigidPose pose_;       ///< current pose of the block
   mutable mesh::RigidPose tree_pose_;  ///< pose when the tree was built
   mutable std::unique_ptr<Tree> tree_;

@@ -121,7 +121,9 @@ CutResult cut_by_search(const Mesh& parent, const CellLocator& locator, const Me
     int subdivisions = spec.auxiliary_points;
     if (subdivisions < 0) {
       const double h_parent = std::pow(parent.cell_volume(start), 1.0 / parent.dimension());
-      subdivisions = static_cast<int>(std::ceil(face_size(child, f) / h_parent));
+      // Samples at most half a parent cell apart: centroids a parent cell apart can straddle a
+      // parent cell and leave a face-connected gap in the red layer.
+      subdivisions = static_cast<int>(std::ceil(2.0 * face_size(child, f) / h_parent));
       if (subdivisions > 16) subdivisions = 16;
     }
     if (subdivisions >= 2) {
@@ -190,9 +192,11 @@ CutResult cut_by_search(const Mesh& parent, const CellLocator& locator, const Me
     const Index c = stack.back();
     stack.pop_back();
     r.hidden.push_back(c);
-    for (Index f : parent.cell_faces(c)) {
-      const Index nb = parent.across(f, c);
+    const auto neighbours = parent.cell_neighbours(c);
+    for (std::size_t k = 0; k < neighbours.size(); ++k) {
+      const Index nb = neighbours[k];
       if (nb < 0) {
+        const Index f = parent.cell_faces(c)[k];
         const Index p = parent.face_patch(f);
         throw MeshError(fmt::format(
             "hole cutting of block '{}' by block '{}' failed: the hidden region leaked to the "

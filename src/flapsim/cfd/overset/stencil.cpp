@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <Eigen/LU>
 
 namespace flapsim::cfd::overset {
 
@@ -13,15 +14,17 @@ void inverse_distance(const Vec3& x, std::span<const Vec3> donors, std::span<dou
   // A donor at the receiver's centroid takes the whole weight (the limit of d^-1).
   double sum = 0.0;
   double scale = 0.0;
-  for (const auto& d : donors) scale = std::max(scale, (d - x).norm());
   for (std::size_t k = 0; k < donors.size(); ++k) {
-    const double dist = (donors[k] - x).norm();
-    if (dist <= 1e-12 * scale) {
+    w[k] = (donors[k] - x).norm();
+    scale = std::max(scale, w[k]);
+  }
+  for (std::size_t k = 0; k < donors.size(); ++k) {
+    if (w[k] <= 1e-12 * scale) {
       std::fill(w.begin(), w.end(), 0.0);
       w[k] = 1.0;
       return;
     }
-    w[k] = 1.0 / dist;
+    w[k] = 1.0 / w[k];
     sum += w[k];
   }
   for (double& v : w) v /= sum;
@@ -34,30 +37,37 @@ bool stencil_weights(InterpolationScheme scheme, int dimension, const Vec3& x,
   assert(weights.size() == donors.size() && !donors.empty());
   inverse_distance(x, donors, weights);
   if (scheme == InterpolationScheme::inverse_distance) return true;
-  const int n = static_cast<int>(donors.size());
+  const std::size_t n = donors.size();
   const int m = dimension + 1;
-  if (n < m) return false;
-  // Lagrange solution of the constrained minimum: w = W C^T (C W C^T)^-1 e1, with C's rows
-  // [1 ... 1] and the donor offsets, W = diag(inverse-distance weights). Offsets are scaled by
-  // the stencil size so the small system is well conditioned.
-  double h = 0.0;
-  for (const auto& d : donors) h = std::max(h, (d - x).norm());
+  if (n < static_cast<std::size_t>(m)) return false;
+  // Lagrange solution of the constrained minimum: w_k = omega_k c_k^T G^-1 e1 with
+  // c_k = [1, (x_k - x)/h], G = sum omega_k c_k c_k^T (4 x 4 at most: no allocation).
+  // Offsets are scaled by the stencil size h so that G is well conditioned.
+  double h = 0.0;  // the largest donor distance: 1 / (smallest inverse-distance weight)
+  for (const auto& d : donors) h = std::max(h, (d - x).squaredNorm());
+  h = std::sqrt(h);
   if (h == 0.0) return false;
-  Eigen::MatrixXd c(m, n);
-  for (int k = 0; k < n; ++k) {
-    c(0, k) = 1.0;
-    for (int i = 0; i < dimension; ++i) c(i + 1, k) = (donors[static_cast<std::size_t>(k)][i] - x[i]) / h;
+  Eigen::Matrix4d g = Eigen::Matrix4d::Zero();
+  auto column = [&](std::size_t k) {
+    Eigen::Vector4d c;
+    c << 1.0, (donors[k] - x) / h;
+    if (dimension == 2) c(3) = 0.0;
+    return c;
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector4d c = column(k);
+    g.noalias() += weights[k] * c * c.transpose();
   }
-  const Eigen::Map<const Eigen::VectorXd> w_idw(weights.data(), n);
-  const Eigen::VectorXd omega = w_idw;
-  const Eigen::MatrixXd g = c * omega.asDiagonal() * c.transpose();
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(g);
-  lu.setThreshold(1e-10);
-  if (lu.rank() < m) return false;  // donors on a line (2D) or plane (3D)
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
-  e(0) = 1.0;
-  const Eigen::VectorXd w = omega.asDiagonal() * (c.transpose() * lu.solve(e));
-  for (int k = 0; k < n; ++k) weights[static_cast<std::size_t>(k)] = w(k);
+  if (dimension == 2) g(3, 3) = 1.0;  // unused row
+  // Closed-form 4 x 4 inverse (cofactors): G is symmetric positive semi-definite and scaled to
+  // O(1), so a tiny determinant means donors on a line (2D) or in a plane (3D).
+  Eigen::Matrix4d g_inv;
+  double det = 0.0;
+  bool invertible = false;
+  g.computeInverseAndDetWithCheck(g_inv, det, invertible, 1e-12);
+  if (!invertible || !(std::abs(det) > 1e-12)) return false;
+  const Eigen::Vector4d y = g_inv.col(0);
+  for (std::size_t k = 0; k < n; ++k) weights[k] *= column(k).dot(y);
   return true;
 }
 

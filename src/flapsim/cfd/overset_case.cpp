@@ -1,0 +1,261 @@
+#include "flapsim/cfd/overset_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "flapsim/cfd/generate/box.hpp"
+#include "flapsim/cfd/generate/o_grid.hpp"
+#include "flapsim/cfd/generate/plate_wing.hpp"
+#include "flapsim/cfd/io/mesh_file.hpp"
+#include "flapsim/cfd/mesh/renumbering.hpp"
+#include "flapsim/cfd/mesh/structured.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::cfd {
+
+namespace fs = std::filesystem;
+using config::Bounds;
+using config::Node;
+using units::Dimension;
+
+namespace {
+
+const Dimension kLength{"m"};
+const Dimension kAngle{"rad"};
+const Dimension kFrequency{"Hz"};
+const Dimension kSpeed{"m/s"};
+const Dimension kAngularSpeed{"rad/s"};
+const Dimension kOne{"1"};
+
+mesh::Vec3 vec(const std::vector<double>& v) {
+  return v.size() == 2 ? mesh::Vec3(v[0], v[1], 0.0) : mesh::Vec3(v[0], v[1], v[2]);
+}
+
+mesh::Harmonic parse_harmonic(const Node& n, const Dimension& value, const Dimension& rate) {
+  mesh::Harmonic h;
+  h.offset = n.quantity_or("offset", value, 0.0, Bounds::any());
+  h.amplitude = n.quantity_or("amplitude", value, 0.0, Bounds::any());
+  h.frequency = n.quantity_or("frequency", kFrequency, 0.0, Bounds::non_negative());
+  h.phase = n.quantity_or("phase", kAngle, 0.0, Bounds::any());
+  h.rate = n.quantity_or("rate", rate, 0.0, Bounds::any());
+  n.finish();
+  return h;
+}
+
+mesh::PrescribedRigidMotion parse_motion(const Node& n, int dim) {
+  mesh::PrescribedRigidMotion m;
+  if (auto t = n.optional_child("translation")) {
+    const char* axes[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i)
+      if (auto a = t->optional_child(axes[i])) {
+        if (i == 2 && dim == 2) a->fail("", "a 2D block moves in x and y only");
+        m.translation[i] = parse_harmonic(*a, kLength, kSpeed);
+      }
+    t->finish();
+  }
+  if (auto r = n.optional_child("rotation")) {
+    m.angle = parse_harmonic(r->child("angle"), kAngle, kAngularSpeed);
+    const auto axis = r->vector_or("axis", kOne, 3, {0.0, 0.0, 1.0});
+    m.axis = vec(axis);
+    if (!(m.axis.norm() > 0.0)) r->fail("axis", "the rotation axis must not be zero");
+    if (dim == 2 && (std::abs(m.axis.x()) > 0.0 || std::abs(m.axis.y()) > 0.0))
+      r->fail("axis", "a 2D block rotates about z only: axis [0, 0, 1]");
+    m.axis.normalize();
+    m.pivot = vec(r->vector_or("pivot", kLength, static_cast<std::size_t>(dim), std::vector<double>(static_cast<std::size_t>(dim), 0.0)));
+    r->finish();
+  }
+  n.finish();
+  return m;
+}
+
+// A block from one of the generators; `g` is the `generate:` section.
+mesh::ElementBlock generate_block(const Node& g, const std::string& name) {
+  const std::string type = g.choice_or(
+      "type", {"box", "o-grid", "ellipse-o-grid", "plate-wing", "carved-box"}, "box");
+  mesh::ElementBlock b;
+  if (type == "box" || type == "carved-box") {
+    // Dimension from the number of cell counts.
+    const bool simplex = type == "box" ? g.boolean_or("simplex", false) : false;
+    const std::size_t given = g.list_size("cells");
+    if (given != 2 && given != 3) g.fail("cells", "expected [nx, ny] (2D) or [nx, ny, nz] (3D)");
+    const std::vector<int> cells = g.integers("cells", given, 1, 100000);
+    const std::size_t dim = cells.size();
+    if (type == "carved-box" && dim != 3) g.fail("cells", "a carved box is 3D: give [nx, ny, nz]");
+    const auto lo = g.vector_or("lo", kLength, dim, std::vector<double>(dim, -0.5));
+    const auto hi = g.vector_or("hi", kLength, dim, std::vector<double>(dim, 0.5));
+    for (std::size_t i = 0; i < dim; ++i)
+      if (!(hi[i] > lo[i])) g.fail("hi", "each upper bound must exceed the lower bound");
+    if (type == "carved-box") {
+      const auto blo = g.vector_or("body_lo", kLength, 3, {-0.1, -0.01, -0.1});
+      const auto bhi = g.vector_or("body_hi", kLength, 3, {0.1, 0.01, 0.1});
+      b = mesh::carved_box_block(name, vec(lo), vec(hi), {cells[0], cells[1], cells[2]}, vec(blo), vec(bhi));
+    } else if (dim == 2) {
+      b = generate::box_2d(lo[0], lo[1], hi[0], hi[1], cells[0], cells[1], simplex);
+    } else {
+      b = generate::box_3d(vec(lo), vec(hi), cells[0], cells[1], cells[2], simplex);
+    }
+  } else if (type == "o-grid") {
+    generate::OGridParams p;
+    p.centre = vec(g.vector_or("centre", kLength, 2, {0.0, 0.0}));
+    p.radius = g.quantity_or("radius", kLength, p.radius, Bounds::positive());
+    p.outer_radius = g.quantity_or("outer_radius", kLength, p.outer_radius, Bounds::positive());
+    p.n_around = g.integer_or("n_around", p.n_around, 8, 100000);
+    p.n_radial = g.integer_or("n_radial", p.n_radial, 2, 100000);
+    p.growth = g.quantity_or("growth", kOne, p.growth, Bounds::positive());
+    b = generate::o_grid(p);
+  } else if (type == "ellipse-o-grid") {
+    generate::EllipseOGridParams p;
+    p.centre = vec(g.vector_or("centre", kLength, 2, {0.0, 0.0}));
+    const auto axes = g.vector_or("semi_axes", kLength, 2, {p.semi_axis_a, p.semi_axis_b});
+    p.semi_axis_a = axes[0];
+    p.semi_axis_b = axes[1];
+    p.angle = g.quantity_or("angle", kAngle, 0.0, Bounds::any());
+    p.outer_radius = g.quantity_or("outer_radius", kLength, p.outer_radius, Bounds::positive());
+    p.outer_ellipse = g.boolean_or("outer_ellipse", false);
+    p.n_around = g.integer_or("n_around", p.n_around, 8, 100000);
+    p.n_radial = g.integer_or("n_radial", p.n_radial, 2, 100000);
+    p.growth = g.quantity_or("growth", kOne, p.growth, Bounds::positive());
+    b = generate::ellipse_o_grid(p);
+  } else {
+    generate::PlateWingParams p;
+    p.centre = vec(g.vector_or("centre", kLength, 3, {0.0, 0.0, 0.0}));
+    p.chord = g.quantity_or("chord", kLength, p.chord, Bounds::positive());
+    p.span = g.quantity_or("span", kLength, p.span, Bounds::positive());
+    p.thickness = g.quantity_or("thickness", kLength, p.thickness, Bounds::positive());
+    p.box_lo = vec(g.vector_or("box_lo", kLength, 3, {p.box_lo.x(), p.box_lo.y(), p.box_lo.z()}));
+    p.box_hi = vec(g.vector_or("box_hi", kLength, 3, {p.box_hi.x(), p.box_hi.y(), p.box_hi.z()}));
+    p.wall_size = g.quantity_or("wall_size", kLength, p.wall_size, Bounds::positive());
+    p.far_size = g.quantity_or("far_size", kLength, p.far_size, Bounds::positive());
+    b = generate::plate_wing(p);
+  }
+  // All sides as one patch, e.g. a box used as a transition block: `boundary_patch: outer`.
+  const std::string single = g.string_or("boundary_patch", "");
+  if (!single.empty()) mesh::rename_patches(b, b.patch_names, single);
+  g.finish();
+  b.name = name;
+  return b;
+}
+
+}  // namespace
+
+OversetCase load_overset_case(const std::string& file,
+                              const std::map<std::string, std::string>& overrides) {
+  auto source = std::make_shared<config::Source>(config::Source{file, overrides});
+  OversetCase oc;
+  oc.file = file;
+  oc.overrides = overrides;
+  const YAML::Node yaml = config::load_yaml(file, overrides);
+  const Node root(yaml, source, "", &oc.resolved);
+  const fs::path base = fs::path(file).parent_path();
+  oc.name = root.string_or("name", fs::path(file).stem().string());
+  root.string_or("description", "");
+  root.choice_or("kind", {"overset"}, "overset");
+
+  if (auto a = root.optional_child("assembly")) {
+    oc.options.method = overset::parse_hole_cut_method(
+        a->choice_or("method", {"search", "box-pruned", "distance"}, "search"), a->where("method"));
+    oc.options.scheme = a->choice_or("interpolation", {"linear", "inverse-distance"}, "linear") == "linear"
+                            ? overset::InterpolationScheme::linear
+                            : overset::InterpolationScheme::inverse_distance;
+    oc.options.allow_orphans = a->boolean_or("allow_orphans", false);
+    a->finish();
+  }
+
+  // Times: a single assembly at `start`, or start, start + step, ... up to end.
+  oc.times = {0.0};
+  if (auto t = root.optional_child("time")) {
+    const double start = t->quantity_or("start", units::Dimension{"s"}, 0.0, Bounds::any());
+    const double end = t->quantity_or("end", units::Dimension{"s"}, start, Bounds::any());
+    const double step = t->quantity_or("step", units::Dimension{"s"}, 0.0, Bounds::non_negative());
+    if (end < start) t->fail("end", "must not be before start");
+    if (end > start && step <= 0.0) t->fail("step", "a positive step is needed when end > start");
+    oc.times.clear();
+    const long n = step > 0.0 ? static_cast<long>(std::floor((end - start) / step + 1e-9)) : 0;
+    if (n > 100000) t->fail("step", fmt::format("{} assemblies requested (at most 100000)", n + 1));
+    for (long k = 0; k <= n; ++k) oc.times.push_back(start + static_cast<double>(k) * step);
+    t->finish();
+  }
+
+  const Node blocks = root.child("blocks");
+  const auto names = blocks.keys();
+  if (names.empty()) blocks.fail("", "at least one block (the background) is required");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    const Node b = blocks.child(name);
+    OversetBlockInput in;
+    in.name = name;
+    mesh::Mesh m;
+    try {
+      if (b.has("file") == b.has("generate")) b.fail("", "give exactly one of 'file' or 'generate'");
+      if (b.has("file")) {
+        fs::path p = b.string("file");
+        if (p.is_relative()) p = base / p;
+        auto meshes = io::read_mesh_file(p);
+        const int index = b.integer_or("block", 0, 0, 1 << 20);
+        if (index >= static_cast<int>(meshes.size()))
+          b.fail("block", fmt::format("{} holds {} block(s)", p.string(), meshes.size()));
+        m = std::move(meshes[static_cast<std::size_t>(index)]);
+        in.source = "file " + p.string();
+      } else {
+        const Node g = b.child("generate");
+        m = mesh::Mesh::from_elements(generate_block(g, name));
+        in.source = "generate";
+      }
+    } catch (const IoError& e) {
+      throw IoError(fmt::format("{}: {}", b.where(), e.what()));
+    } catch (const MeshError& e) {
+      throw MeshError(fmt::format("{}: {}", b.where(), e.what()));
+    }
+    m.set_name(name);
+    if (b.boolean_or("renumber", false)) {
+      // Table 4.1 from the cell nearest the block's centre (the circular front of Fig. 4.17).
+      mesh::Vec3 centre = mesh::Vec3::Zero();
+      for (const auto& x : m.points()) centre += x;
+      centre /= static_cast<double>(m.n_points());
+      m.renumber_cells(mesh::breadth_first_order(m, mesh::nearest_cell(m, centre)));
+    }
+    if (i == 0) {
+      if (b.has("parent")) b.fail("parent", "the first block is the background: it has no parent");
+    } else {
+      const std::string parent = b.string_or("parent", names[0]);
+      const auto it = std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), parent);
+      if (it == names.begin() + static_cast<std::ptrdiff_t>(i))
+        b.fail("parent", fmt::format("'{}' is not a block listed before '{}'", parent, name));
+      in.spec.parent = static_cast<int>(it - names.begin());
+      in.spec.cut.outer_patch = b.string_or("outer_patch", "outer");
+      in.spec.cut.wall_patch = b.string_or("wall_patch", m.find_patch("wall") >= 0 ? "wall" : "");
+      if (m.find_patch(in.spec.cut.outer_patch) < 0)
+        b.fail("outer_patch", fmt::format("block '{}' has no patch '{}'", name, in.spec.cut.outer_patch));
+      if (!in.spec.cut.wall_patch.empty() && m.find_patch(in.spec.cut.wall_patch) < 0)
+        b.fail("wall_patch", fmt::format("block '{}' has no patch '{}'", name, in.spec.cut.wall_patch));
+      in.spec.cut.transition_width = b.quantity("transition_width", kLength, Bounds::non_negative());
+      in.spec.cut.auxiliary_points = b.integer_or("auxiliary_points", -1, -1, 16);
+      in.spec.fringe_layers = b.integer_or("fringe_layers", 1, 1, 4);
+    }
+    if (auto mo = b.optional_child("motion")) {
+      if (i == 0) mo->fail("", "the background does not move");
+      in.motion = parse_motion(*mo, m.dimension());
+    }
+    b.finish();
+    in.mesh = std::move(m);
+    oc.blocks.push_back(std::move(in));
+  }
+  blocks.finish();
+  root.finish();
+  return oc;
+}
+
+std::unique_ptr<overset::OversetGrid> make_overset_grid(OversetCase& c) {
+  std::vector<mesh::Mesh> meshes;
+  std::vector<overset::BlockSpec> specs;
+  for (auto& b : c.blocks) {
+    meshes.push_back(std::move(b.mesh));
+    specs.push_back(b.spec);
+  }
+  return std::make_unique<overset::OversetGrid>(std::move(meshes), std::move(specs));
+}
+
+}  // namespace flapsim::cfd
