@@ -1,5 +1,5 @@
 # flapsim: the two set-up commands of README.md.
-#   make demo   install dependencies, build, run a wing case and a sweep, write their plots
+#   make demo   install dependencies, build, run wing, sweep, vehicle and overset cases, write plots
 #   make test   install dependencies, build, run the whole test suite
 BUILD     ?= build
 BUILD_TYPE ?= Release
@@ -33,11 +33,13 @@ demo: build
 	$(FLAPSIM) plot $(DEMO_DIR)/hinge-stiffness-sweep
 	$(FLAPSIM) mav cases/mav/mav2_underwater_test1.yaml --out $(DEMO_DIR)/mav2-underwater
 	$(FLAPSIM) plot $(DEMO_DIR)/mav2-underwater
+	$(FLAPSIM) mesh assemble cases/cfd/overset_moving_cylinder.yaml --out $(DEMO_DIR)/overset-cylinder
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
 
 bench: build
 	$(BUILD)/bench/flapsim_bench_wing
 	$(BUILD)/bench/flapsim_bench_mav
+	$(BUILD)/bench/flapsim_bench_overset
 
 clean:
 	rm -rf $(BUILD)

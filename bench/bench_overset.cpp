@@ -63,7 +63,7 @@ void report(benchmark::State& state, const overset::Assembly& a, const Table43& 
   state.counters["tree_queries"] = static_cast<double>(a.search.tree_queries);
   state.counters["cut_s"] = a.timings.cut;
   state.counters["donor_s"] = a.timings.donors;
-  state.counters["stencil_s"] = a.timings.stencils;
+  state.counters["fringe_s"] = a.timings.fringe;
   state.counters["bytes_per_cell"] =
       static_cast<double>(c.grid->memory_bytes() + a.memory_bytes()) / static_cast<double>(c.cells);
 }

@@ -126,10 +126,10 @@ void register_mesh(CLI::App& app) {
       for (const auto& [name, n] : last["blocks"].items())
         spdlog::info("{}: {} hidden, {} active, {} fringe", name, n["hidden"].get<long>(),
                      n["active"].get<long>(), n["fringe"].get<long>());
-      spdlog::info("{} orphans; last assembly {:.3g} ms (cut {:.3g}, donors {:.3g}, stencils {:.3g}); "
+      spdlog::info("{} orphans; last assembly {:.3g} ms (cut {:.3g}, fringe {:.3g}, donors and stencils {:.3g}); "
                    "{:.0f} bytes/cell", last["orphans"].get<long>(), 1e3 * last["time_total[s]"].get<double>(),
-                   1e3 * last["time_cut[s]"].get<double>(), 1e3 * last["time_donors[s]"].get<double>(),
-                   1e3 * last["time_stencils[s]"].get<double>(), r["memory_bytes_per_cell"].get<double>());
+                   1e3 * last["time_cut[s]"].get<double>(), 1e3 * last["time_fringe[s]"].get<double>(),
+                   1e3 * last["time_donors[s]"].get<double>(), r["memory_bytes_per_cell"].get<double>());
       spdlog::info("wrote {}/<block>.pvd, assembly.csv, summary.json", dir);
     }
   });

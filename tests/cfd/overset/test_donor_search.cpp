@@ -32,8 +32,9 @@ void expect_agrees_with_brute_force(const mesh::Mesh& m, const std::vector<mesh:
     ASSERT_EQ(got >= 0, ref >= 0) << "point (" << x.transpose() << ")";
     if (got >= 0) {
       ++found;
-      // On a shared face both cells contain the point: either answer is right.
-      EXPECT_TRUE(overset::cell_contains(m, got, x)) << "point (" << x.transpose() << ")";
+      // On a shared face both cells contain the point: either answer is right. The walk decides
+      // containment to 1e-6 of the cell size (float planes).
+      EXPECT_TRUE(overset::cell_contains(m, got, x, 1e-5)) << "point (" << x.transpose() << ")";
     }
   }
   EXPECT_GT(found, 0);
@@ -77,7 +78,7 @@ TEST(DonorSearch, TreeFallbackFindsHostsBehindAHoleIn3D) {
   EXPECT_EQ(locator.walk(above, start), -1);
   const mesh::Index host = locator.locate(above, start);
   ASSERT_GE(host, 0);
-  EXPECT_TRUE(overset::cell_contains(m, host, above));
+  EXPECT_TRUE(overset::cell_contains(m, host, above, 1e-5));
 }
 
 TEST(DonorSearch, RigidlyMovedBlockIsSearchedWithoutRebuildingTheTree) {
@@ -101,7 +102,7 @@ TEST(DonorSearch, RigidlyMovedBlockIsSearchedWithoutRebuildingTheTree) {
       const mesh::Index got = locator.locate(x, 0);
       ASSERT_EQ(got >= 0, ref >= 0);
       if (got >= 0) {
-        EXPECT_TRUE(overset::cell_contains(m, got, x));
+        EXPECT_TRUE(overset::cell_contains(m, got, x, 1e-5));
       }
     }
   }

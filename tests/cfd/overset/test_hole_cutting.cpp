@@ -113,3 +113,20 @@ TEST(HoleCutting, ABlockReachingOutsideItsParentIsAClearError) {
   EXPECT_THROW((void)overset::cut_hole(HoleCutMethod::search, parent, locator, inside, spec),
                flapsim::MeshError);
 }
+
+TEST(HoleCutting, MethodsStillAgreeForABlockMovedAndRotatedThroughManySteps) {
+  overset::OversetGrid grid({fixtures::box_2d("background", 1.0, 60), fixtures::o_grid(0.12, 0.4, 80, 16)},
+                            {overset::BlockSpec{}, fixtures::child_of(0, 0.05)});
+  mesh::PrescribedRigidMotion motion;
+  motion.translation[0] = {0.0, 0.3, 0.4, 0.0, 0.0};
+  motion.translation[1] = {0.0, 0.2, 0.7, 1.0, 0.0};
+  motion.angle = {0.0, 0.0, 0.0, 0.0, 3.0};  // spins about an off-centre pivot
+  motion.pivot = mesh::Vec3(0.03, -0.02, 0.0);
+  overset::CutSpec spec;
+  spec.wall_patch = "wall";
+  spec.transition_width = 0.05;
+  for (int step = 0; step < 12; ++step) {
+    grid.set_pose(1, motion.pose(0.11 * step));
+    expect_methods_agree(grid.mesh(0), grid.mesh(1), spec, 2.0 * std::sqrt(2.0) / 60.0);
+  }
+}

@@ -47,7 +47,6 @@ nlohmann::json assembly_json(const overset::OversetGrid& grid, const overset::As
   j["time_cut[s]"] = a.timings.cut;
   j["time_fringe[s]"] = a.timings.fringe;
   j["time_donors[s]"] = a.timings.donors;
-  j["time_stencils[s]"] = a.timings.stencils;
   j["time_total[s]"] = a.timings.total;
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t k = 0; k < a.orphans.size() && k < 100; ++k) {
@@ -98,7 +97,7 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
   std::vector<std::string> columns{"t[s]"};
   for (const auto& n : block_names)
     for (const char* s : {"hidden", "active", "fringe"}) columns.push_back(fmt::format("{}_{}[cells]", s, n));
-  for (const char* s : {"orphans[cells]", "cut_time[s]", "donor_time[s]", "stencil_time[s]", "assembly_time[s]"})
+  for (const char* s : {"orphans[cells]", "cut_time[s]", "fringe_time[s]", "donor_time[s]", "assembly_time[s]"})
     columns.emplace_back(s);
   flapsim::io::CsvRecorder csv((fs::path(dir) / "assembly.csv").string(), columns);
   std::vector<PvdWriter> series;
@@ -132,8 +131,8 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
       row.push_back(n.active);
       row.push_back(n.fringe);
     }
-    row.insert(row.end(), {static_cast<double>(a.orphans.size()), a.timings.cut, a.timings.donors,
-                           a.timings.stencils, a.timings.total});
+    row.insert(row.end(), {static_cast<double>(a.orphans.size()), a.timings.cut, a.timings.fringe,
+                           a.timings.donors, a.timings.total});
     csv.write(row);
     csv.flush();
     results["assemblies"].push_back(assembly_json(*grid, a, t));

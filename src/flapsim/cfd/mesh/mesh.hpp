@@ -63,6 +63,9 @@ class Mesh {
     return {cell_neighbours_.data() + cell_face_offsets_[c],
             static_cast<std::size_t>(cell_face_offsets_[c + 1] - cell_face_offsets_[c])};
   }
+  /// Position of cell c's first face in the cell-face (and cell-neighbour) arrays; c = n_cells()
+  /// gives their length. Lets other structures store data per cell-face slot.
+  Index cell_face_offset(Index c) const { return cell_face_offsets_[c]; }
   std::span<const Index> face_nodes(Index f) const {
     return {face_nodes_.data() + face_node_offsets_[f],
             static_cast<std::size_t>(face_node_offsets_[f + 1] - face_node_offsets_[f])};

@@ -1,6 +1,7 @@
 #include "flapsim/cfd/overset/assembly.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -109,6 +110,7 @@ std::size_t OversetGrid::memory_bytes() const {
   for (const auto& h : previous_host_) b += bytes(h);
   for (const auto& h : hint_) b += bytes(h);
   for (const auto& q : queued_) b += bytes(q);
+  for (const auto& l : locators_) b += l.memory_bytes();
   return b;
 }
 
@@ -215,10 +217,50 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
     for (std::size_t k = 0; k < r.point_hosts.size(); ++k)
       hint[static_cast<std::size_t>(r.point_hosts[k])] = mesh(b).face_owner(r.point_faces[k]);
   }
-  // resolved[b]: (receiver, host) in resolution order.
-  auto& resolved = resolved_;
-  resolved.resize(static_cast<std::size_t>(nb));
-  for (auto& r : resolved) r.clear();
+  // Each receiver's stencil is built right after its host is found, while the host's data are
+  // in cache: the host and its active face neighbours; an orphan where no valid host exists.
+  std::size_t n_receivers = 0;
+  for (const auto& f : fringe) n_receivers += f.size();
+  a.stencils.receiver_block.reserve(n_receivers);
+  a.stencils.receiver_cell.reserve(n_receivers);
+  a.stencils.donor_block.reserve(n_receivers);
+  a.stencils.offsets.reserve(n_receivers + 1);
+  a.stencils.donor_cells.reserve(7 * n_receivers);
+  a.stencils.weights.reserve(7 * n_receivers);
+  std::array<Vec3, 32> donor_x;
+  std::array<double, 32> w;
+  auto build_stencil = [&](int b, Index c, int d, Index hc) {
+    const Mesh& m = mesh(b);
+    const auto& dst = a.status[static_cast<std::size_t>(d)];
+    if (hc < 0 || dst[static_cast<std::size_t>(hc)] == CellStatus::hidden) {
+      a.orphans.push_back({b, c, m.cell_centroid(c),
+                           hc < 0 ? fmt::format("centroid is outside block '{}'", mesh(d).name())
+                                  : fmt::format("its host cell {} in block '{}' is hidden (the "
+                                                "overlap is thinner than the transition width "
+                                                "and fringe layers need)", hc, mesh(d).name())});
+      return;
+    }
+    if (dst[static_cast<std::size_t>(hc)] == CellStatus::fringe) ++a.chained_donors;
+    const Mesh& dm = mesh(d);
+    const std::size_t first = a.stencils.donor_cells.size();
+    a.stencils.donor_cells.push_back(hc);
+    donor_x[0] = dm.cell_centroid(hc);
+    std::size_t count = 1;
+    for (Index n : dm.cell_neighbours(hc))
+      if (n >= 0 && dst[static_cast<std::size_t>(n)] == CellStatus::active && count < donor_x.size()) {
+        a.stencils.donor_cells.push_back(n);
+        donor_x[count++] = dm.cell_centroid(n);
+      }
+    if (!stencil_weights(options.scheme, m.dimension(), m.cell_centroid(c),
+                         std::span<const Vec3>(donor_x.data(), count), std::span<double>(w.data(), count)) &&
+        options.scheme == InterpolationScheme::linear)
+      ++a.linear_fallbacks;
+    a.stencils.weights.insert(a.stencils.weights.end(), w.begin(), w.begin() + static_cast<std::ptrdiff_t>(count));
+    a.stencils.receiver_block.push_back(b);
+    a.stencils.receiver_cell.push_back(c);
+    a.stencils.donor_block.push_back(d);
+    a.stencils.offsets.push_back(static_cast<Index>(first + count));
+  };
   auto& queue = queue_;  // (receiver, walk start)
   for (int b = 0; b < nb; ++b) {
     const Mesh& m = mesh(b);
@@ -226,8 +268,6 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
     auto& hint = hint_[static_cast<std::size_t>(b)];
     const auto& donor_of = a.donor_block[static_cast<std::size_t>(b)];
     auto& queued = queued_[static_cast<std::size_t>(b)];  // all 0 between assemblies
-    auto& out = resolved[static_cast<std::size_t>(b)];
-    out.reserve(fringe[static_cast<std::size_t>(b)].size());
     for (Index root : fringe[static_cast<std::size_t>(b)]) {
       if (queued[static_cast<std::size_t>(root)]) continue;
       queue.assign(1, {root, -1});
@@ -241,7 +281,7 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
         const Index found = locators_[static_cast<std::size_t>(d)].locate(m.cell_centroid(c), start, &a.search);
         prev[static_cast<std::size_t>(c)] = found;
         hint[static_cast<std::size_t>(c)] = -1;  // scratch back to its resting state
-        out.emplace_back(c, found);
+        build_stencil(b, c, d, found);
         for (Index n : m.cell_neighbours(c)) {
           if (n >= 0 && !queued[static_cast<std::size_t>(n)] &&
               a.status[static_cast<std::size_t>(b)][static_cast<std::size_t>(n)] == CellStatus::fringe &&
@@ -260,53 +300,6 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
     for (Index h : cuts[static_cast<std::size_t>(b)].point_hosts)
       hint_[static_cast<std::size_t>(spec(b).parent)][static_cast<std::size_t>(h)] = -1;
   a.timings.donors = seconds_since(t0);
-
-  // 4. Stencils: the host and its active face neighbours; orphans where no valid host exists.
-  t0 = Clock::now();
-  std::size_t n_receivers = 0;
-  for (const auto& r : resolved) n_receivers += r.size();
-  a.stencils.receiver_block.reserve(n_receivers);
-  a.stencils.receiver_cell.reserve(n_receivers);
-  a.stencils.donor_block.reserve(n_receivers);
-  a.stencils.offsets.reserve(n_receivers + 1);
-  a.stencils.donor_cells.reserve(7 * n_receivers);
-  a.stencils.weights.reserve(7 * n_receivers);
-  std::vector<Vec3> donor_x;
-  std::vector<double> w;
-  for (int b = 0; b < nb; ++b) {
-    const Mesh& m = mesh(b);
-    for (const auto& [c, hc] : resolved[static_cast<std::size_t>(b)]) {
-      const int d = a.donor_block[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)];
-      const auto& dst = a.status[static_cast<std::size_t>(d)];
-      if (hc < 0 || dst[static_cast<std::size_t>(hc)] == CellStatus::hidden) {
-        a.orphans.push_back({b, c, m.cell_centroid(c),
-                             hc < 0 ? fmt::format("centroid is outside block '{}'", mesh(d).name())
-                                    : fmt::format("its host cell {} in block '{}' is hidden (the "
-                                                  "overlap is thinner than the transition width "
-                                                  "and fringe layers need)", hc, mesh(d).name())});
-        continue;
-      }
-      if (dst[static_cast<std::size_t>(hc)] == CellStatus::fringe) ++a.chained_donors;
-      const Mesh& dm = mesh(d);
-      const std::size_t first = a.stencils.donor_cells.size();
-      a.stencils.donor_cells.push_back(hc);
-      for (Index n : dm.cell_neighbours(hc))
-        if (n >= 0 && dst[static_cast<std::size_t>(n)] == CellStatus::active) a.stencils.donor_cells.push_back(n);
-      const std::size_t count = a.stencils.donor_cells.size() - first;
-      donor_x.resize(count);
-      w.resize(count);
-      for (std::size_t k = 0; k < count; ++k) donor_x[k] = dm.cell_centroid(a.stencils.donor_cells[first + k]);
-      if (!stencil_weights(options.scheme, m.dimension(), m.cell_centroid(c), donor_x, w) &&
-          options.scheme == InterpolationScheme::linear)
-        ++a.linear_fallbacks;
-      a.stencils.weights.insert(a.stencils.weights.end(), w.begin(), w.end());
-      a.stencils.receiver_block.push_back(b);
-      a.stencils.receiver_cell.push_back(c);
-      a.stencils.donor_block.push_back(d);
-      a.stencils.offsets.push_back(static_cast<Index>(a.stencils.donor_cells.size()));
-    }
-  }
-  a.timings.stencils = seconds_since(t0);
   // Counts from the lists (a pass over every cell would cost more than the search itself).
   a.counts.resize(static_cast<std::size_t>(nb));
   for (int b = 1; b < nb; ++b)

@@ -57,9 +57,10 @@ struct StatusCounts {
   Index hidden = 0, active = 0, fringe = 0;
 };
 
-/// Wall-clock seconds of the assembly's phases.
+/// Wall-clock seconds of the assembly's phases (donors: host search and stencil weights, done
+/// together so that each host's data are read once).
 struct AssemblyTimings {
-  double cut = 0.0, fringe = 0.0, donors = 0.0, stencils = 0.0, total = 0.0;
+  double cut = 0.0, fringe = 0.0, donors = 0.0, total = 0.0;
 };
 
 /// Result of one assembly.
@@ -120,7 +121,6 @@ class OversetGrid {
   std::vector<std::vector<Index>> hint_;  ///< per block, per cell: walk start (scratch, kept -1)
   std::vector<std::vector<char>> queued_;  ///< per block, per cell: scratch of the donor BFS, kept 0
   std::vector<std::vector<Index>> fringe_;  ///< scratch: fringe cells per block
-  std::vector<std::vector<std::pair<Index, Index>>> resolved_;  ///< scratch: (receiver, host)
   std::vector<std::pair<Index, Index>> queue_;  ///< scratch: donor BFS queue
 };
 

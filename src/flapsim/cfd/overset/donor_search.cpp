@@ -52,37 +52,61 @@ CellLocator::CellLocator(const Mesh& mesh) : mesh_(&mesh) {
   // around a non-convex obstacle and the tree takes over.
   const double diameter_cells = std::pow(static_cast<double>(mesh.n_cells()), 1.0 / mesh.dimension());
   max_steps_ = 100 + static_cast<long>(8.0 * diameter_cells);
-  // One absolute tolerance per mesh (a pow() per walk step would cost more than the step).
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const auto& x : mesh.points()) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  tolerance_ = 1e-12 * (hi - lo).norm();
+  build_planes();
 }
 CellLocator::~CellLocator() = default;
 CellLocator::CellLocator(CellLocator&&) noexcept = default;
 CellLocator& CellLocator::operator=(CellLocator&&) noexcept = default;
 
+void CellLocator::build_planes() const {
+  // Outward unit normal and centroid-to-plane distance of every cell face slot, contiguous per
+  // cell, in the frame of the current pose: a walk step reads 2 cache lines instead of the ~12
+  // the face arrays would cost. Floats are enough: the test is relative to the cell (see walk).
+  const Mesh& m = *mesh_;
+  planes_.resize(static_cast<std::size_t>(m.cell_face_offset(m.n_cells())));
+  centres_.resize(static_cast<std::size_t>(m.n_cells()));
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& xc = m.cell_centroid(c);
+    centres_[static_cast<std::size_t>(c)] = xc;
+    const auto faces = m.cell_faces(c);
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const Index f = faces[k];
+      Vec3 n = m.face_area_vector(f).normalized();
+      if (m.face_owner(f) != c) n = -n;
+      const double d = n.dot(m.face_centroid(f) - xc);
+      planes_[static_cast<std::size_t>(m.cell_face_offset(c)) + k] = {
+          static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()), static_cast<float>(d)};
+    }
+  }
+  plane_pose_ = pose_;
+  planes_valid_ = true;
+}
+
 Index CellLocator::walk(const Vec3& x, Index start, long* steps) const {
   const Mesh& m = *mesh_;
+  if (!planes_valid_) build_planes();
+  // The query in the frame the planes were built in (rigid motion moves the query, not them).
+  const Vec3 q = plane_pose_.apply(pose_.inverse(x));
   Index c = (start >= 0 && start < m.n_cells()) ? start : 0;
   for (long step = 0; step < max_steps_; ++step) {
     if (steps) ++*steps;
-    const double tol = tolerance_;
-    double best = tol;
+    const Vec3 r = q - centres_[static_cast<std::size_t>(c)];
+    const float rx = static_cast<float>(r.x()), ry = static_cast<float>(r.y()), rz = static_cast<float>(r.z());
+    const Index first = m.cell_face_offset(c);
+    const auto neighbours = m.cell_neighbours(c);
+    // Outside a face when beyond its plane by more than 1e-6 of the centroid's distance to it:
+    // containment to a millionth of the cell size, well above float round-off (1e-7).
+    float best = 0.0f;
     Index best_next = -1;
     bool inside = true;
-    const auto faces = m.cell_faces(c);
-    const auto neighbours = m.cell_neighbours(c);
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      const double d = outside_distance(m, c, faces[k], x);
-      if (d <= tol) continue;
+    for (std::size_t k = 0; k < neighbours.size(); ++k) {
+      const FacePlane& p = planes_[static_cast<std::size_t>(first) + k];
+      const float beyond = p.nx * rx + p.ny * ry + p.nz * rz - p.d;
+      if (beyond <= 1e-6f * p.d) continue;
       inside = false;
-      const Index nb = neighbours[k];
-      if (nb >= 0 && d > best) {
-        best = d;
-        best_next = nb;
+      if (neighbours[k] >= 0 && beyond > best) {
+        best = beyond;
+        best_next = neighbours[k];
       }
     }
     if (inside) return c;
@@ -133,7 +157,14 @@ Index CellLocator::locate_by_tree(const Vec3& x) const {
 
 void CellLocator::moved(const mesh::RigidPose& pose, bool deformed) {
   pose_ = pose;
-  if (deformed) tree_.reset();
+  if (deformed) {
+    tree_.reset();
+    planes_valid_ = false;
+  }
+}
+
+std::size_t CellLocator::memory_bytes() const {
+  return planes_.capacity() * sizeof(FacePlane) + centres_.capacity() * sizeof(Vec3);
 }
 
 }  // namespace flapsim::cfd::overset

@@ -5,6 +5,7 @@
 /// R-tree) is the fallback when a walk is blocked by a boundary (a hole, a concave outline).
 
 #include <memory>
+#include <vector>
 
 #include "flapsim/cfd/mesh/mesh.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
@@ -43,19 +44,32 @@ class CellLocator {
   /// -1 starts at cell 0); falls back to the tree when the walk is blocked. -1 if x is outside
   /// the mesh.
   Index locate(const Vec3& x, Index start, SearchStats* stats = nullptr) const;
-  /// The walk alone: the host, or -1 if the walk reached a boundary it cannot cross.
+  /// The walk alone: the host, or -1 if the walk reached a boundary it cannot cross. The host
+  /// contains x to a millionth of its size (float planes: see donor_search.cpp).
   Index walk(const Vec3& x, Index start, long* steps = nullptr) const;
 
   /// Tells the locator the block moved rigidly from its tree's pose (the tree is then queried
   /// in its own frame, no rebuild); `deformed` discards the tree.
   void moved(const mesh::RigidPose& pose, bool deformed);
 
+  /// Bytes of the walk's face planes (the tree, built only on demand, is not counted).
+  std::size_t memory_bytes() const;
+
  private:
   struct Tree;
+  /// Outward unit normal n and distance d of a face plane from its cell's centroid: x is inside
+  /// the face when n . (x - centroid) <= d.
+  struct FacePlane {
+    float nx, ny, nz, d;
+  };
+  void build_planes() const;
   Index locate_by_tree(const Vec3& x) const;
   const Mesh* mesh_;
   long max_steps_;
-  double tolerance_;  ///< absolute: 1e-12 of the mesh's bounding-box diagonal
+  mutable std::vector<FacePlane> planes_;  ///< per cell-face slot (the mesh's cell_faces order)
+  mutable std::vector<Vec3> centres_;      ///< cell centroids in the planes' frame
+  mutable mesh::RigidPose plane_pose_;     ///< pose when the planes were built
+  mutable bool planes_valid_ = false;
   mesh::RigidPose pose_;       ///< current pose of the block
   mutable mesh::RigidPose tree_pose_;  ///< pose when the tree was built
   mutable std::unique_ptr<Tree> tree_;

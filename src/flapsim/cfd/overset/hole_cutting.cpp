@@ -119,11 +119,14 @@ CutResult cut_by_search(const Mesh& parent, const CellLocator& locator, const Me
     start = locate(child.face_centroid(f) + shift, f, from);
     ++k;
     int subdivisions = spec.auxiliary_points;
-    if (subdivisions < 0) {
+    const double fs2 = 2.0 * face_size(child, f);
+    if (subdivisions < 0 && (parent.dimension() == 2 ? fs2 * fs2 : fs2 * fs2 * fs2) <= parent.cell_volume(start)) {
+      subdivisions = 0;  // b_out finer than half the parent here: centroids suffice
+    } else if (subdivisions < 0) {
       const double h_parent = std::pow(parent.cell_volume(start), 1.0 / parent.dimension());
       // Samples at most half a parent cell apart: centroids a parent cell apart can straddle a
       // parent cell and leave a face-connected gap in the red layer.
-      subdivisions = static_cast<int>(std::ceil(2.0 * face_size(child, f) / h_parent));
+      subdivisions = static_cast<int>(std::ceil(fs2 / h_parent));
       if (subdivisions > 16) subdivisions = 16;
     }
     if (subdivisions >= 2) {
@@ -145,26 +148,29 @@ CutResult cut_by_search(const Mesh& parent, const CellLocator& locator, const Me
   if (!spec.wall_patch.empty() && wall < 0)
     throw MeshError(fmt::format("block '{}' has no wall patch '{}'", child.name(), spec.wall_patch));
   if (wall >= 0) {
-    // Candidates just across the wall, into the body, deepest inside b_out first: near a spot
-    // where the wall comes within d0 of b_out a point past the wall can lie outside b_h.
+    // Candidates just across the wall, into the body, spread over the wall: the first whose
+    // host is not red and that lies deeper than d0 plus a parent cell inside b_out is the seed
+    // (near a spot where the wall comes within d0 of b_out, a point past the wall can lie
+    // outside b_h). One depth evaluation costs a pass over b_out, so candidates are lazy.
     const Patch& w = child.patches()[static_cast<std::size_t>(wall)];
-    const Index n_candidates = std::min<Index>(w.size, 32);
-    std::vector<std::pair<double, Vec3>> candidates;
-    for (Index i = 0; i < n_candidates; ++i) {
+    const Index n_candidates = std::min<Index>(w.size, 64);
+    // Without such a candidate (a thin overlap), the deepest one beyond d0.
+    Index fallback = -1;
+    double fallback_depth = spec.transition_width;
+    for (Index i = 0; i < n_candidates && seed < 0; ++i) {
       const Index f = w.start + static_cast<Index>((static_cast<long long>(i) * w.size) / n_candidates);
       const Vec3 p = child.face_centroid(f) + 1e-3 * face_size(child, f) * child.face_area_vector(f).normalized();
-      candidates.emplace_back(depth_inside(child, outer, p), p);
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& [depth, p] : candidates) {
-      if (depth <= spec.transition_width) break;
       const Index host = locator.locate(p, start);
-      if (host >= 0 && !red[static_cast<std::size_t>(host)]) {
-        seed = host;
-        break;
+      if (host < 0 || red[static_cast<std::size_t>(host)]) continue;
+      const double h_host = std::pow(parent.cell_volume(host), 1.0 / parent.dimension());
+      const double depth = depth_inside(child, outer, p);
+      if (depth > spec.transition_width + h_host) seed = host;
+      else if (depth > fallback_depth) {
+        fallback = host;
+        fallback_depth = depth;
       }
     }
+    if (seed < 0) seed = fallback;
   } else {
     Vec3 centroid = Vec3::Zero();
     double volume = 0.0;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Dense>
-#include <Eigen/LU>
+#include <Eigen/Cholesky>
 
 namespace flapsim::cfd::overset {
 
@@ -59,14 +59,12 @@ bool stencil_weights(InterpolationScheme scheme, int dimension, const Vec3& x,
     g.noalias() += weights[k] * c * c.transpose();
   }
   if (dimension == 2) g(3, 3) = 1.0;  // unused row
-  // Closed-form 4 x 4 inverse (cofactors): G is symmetric positive semi-definite and scaled to
-  // O(1), so a tiny determinant means donors on a line (2D) or in a plane (3D).
-  Eigen::Matrix4d g_inv;
-  double det = 0.0;
-  bool invertible = false;
-  g.computeInverseAndDetWithCheck(g_inv, det, invertible, 1e-12);
-  if (!invertible || !(std::abs(det) > 1e-12)) return false;
-  const Eigen::Vector4d y = g_inv.col(0);
+  // G is symmetric positive semi-definite and scaled to O(1): a robust LDL^T solves G y = e1,
+  // and a vanishing pivot means donors on a line (2D) or in a plane (3D).
+  const Eigen::LDLT<Eigen::Matrix4d> ldlt(g);
+  const Eigen::Vector4d pivots = ldlt.vectorD();
+  if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return false;
+  const Eigen::Vector4d y = ldlt.solve(Eigen::Vector4d::UnitX());
   for (std::size_t k = 0; k < n; ++k) weights[k] *= column(k).dot(y);
   return true;
 }
