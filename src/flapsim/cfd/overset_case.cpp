@@ -1,6 +1,7 @@
 #include "flapsim/cfd/overset_case.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -83,6 +84,9 @@ mesh::ElementBlock generate_block(const Node& g, const std::string& name) {
     if (given != 2 && given != 3) g.fail("cells", "expected [nx, ny] (2D) or [nx, ny, nz] (3D)");
     const std::vector<int> cells = g.integers("cells", given, 1, 100000);
     const std::size_t dim = cells.size();
+    double total = 1.0;
+    for (int n : cells) total *= n;
+    if (total > 1e8) g.fail("cells", fmt::format("{:.3g} cells: at most 1e8 per block", total));
     if (type == "carved-box" && dim != 3) g.fail("cells", "a carved box is 3D: give [nx, ny, nz]");
     const auto lo = g.vector_or("lo", kLength, dim, std::vector<double>(dim, -0.5));
     const auto hi = g.vector_or("hi", kLength, dim, std::vector<double>(dim, 0.5));
@@ -173,8 +177,9 @@ OversetCase load_overset_case(const std::string& file,
     if (end < start) t->fail("end", "must not be before start");
     if (end > start && step <= 0.0) t->fail("step", "a positive step is needed when end > start");
     oc.times.clear();
-    const long n = step > 0.0 ? static_cast<long>(std::floor((end - start) / step + 1e-9)) : 0;
-    if (n > 100000) t->fail("step", fmt::format("{} assemblies requested (at most 100000)", n + 1));
+    const double count = step > 0.0 ? std::floor((end - start) / step + 1e-9) : 0.0;
+    if (count > 100000.0) t->fail("step", fmt::format("{:.3g} assemblies requested (at most 100001)", count + 1));
+    const long n = static_cast<long>(count);
     for (long k = 0; k <= n; ++k) oc.times.push_back(start + static_cast<double>(k) * step);
     t->finish();
   }
@@ -185,6 +190,11 @@ OversetCase load_overset_case(const std::string& file,
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string& name = names[i];
     const Node b = blocks.child(name);
+    // Block names become file names in the run directory.
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+        }))
+      b.fail("", fmt::format("block name '{}': use letters, digits, '_' and '-' only", name));
     OversetBlockInput in;
     in.name = name;
     mesh::Mesh m;
@@ -227,12 +237,25 @@ OversetCase load_overset_case(const std::string& file,
       in.spec.parent = static_cast<int>(it - names.begin());
       in.spec.cut.outer_patch = b.string_or("outer_patch", "outer");
       in.spec.cut.wall_patch = b.string_or("wall_patch", m.find_patch("wall") >= 0 ? "wall" : "");
-      if (m.find_patch(in.spec.cut.outer_patch) < 0)
-        b.fail("outer_patch", fmt::format("block '{}' has no patch '{}'", name, in.spec.cut.outer_patch));
-      if (!in.spec.cut.wall_patch.empty() && m.find_patch(in.spec.cut.wall_patch) < 0)
-        b.fail("wall_patch", fmt::format("block '{}' has no patch '{}'", name, in.spec.cut.wall_patch));
+      auto require_faces = [&](const char* key, const std::string& patch) {
+        const mesh::Index p = m.find_patch(patch);
+        if (p < 0 || m.patches()[static_cast<std::size_t>(p)].size == 0) {
+          std::string known;
+          for (const auto& q : m.patches())
+            if (q.size > 0) {
+              if (!known.empty()) known.append(", ");
+              known.append(q.name);
+            }
+          b.fail(key, fmt::format("block '{}' has no boundary faces in patch '{}' (patches with "
+                                  "faces: {})", name, patch, known));
+        }
+      };
+      require_faces("outer_patch", in.spec.cut.outer_patch);
+      if (!in.spec.cut.wall_patch.empty()) require_faces("wall_patch", in.spec.cut.wall_patch);
       in.spec.cut.transition_width = b.quantity("transition_width", kLength, Bounds::non_negative());
       in.spec.cut.auxiliary_points = b.integer_or("auxiliary_points", -1, -1, 16);
+      if (in.spec.cut.auxiliary_points == 1)
+        b.fail("auxiliary_points", "-1 (automatic), 0 (centroids only) or 2..16 samples per face edge");
       in.spec.fringe_layers = b.integer_or("fringe_layers", 1, 1, 4);
     }
     if (auto mo = b.optional_child("motion")) {

@@ -83,8 +83,9 @@ TEST(Tecplot, RefusesPolyhedraAndBadFields) {
   f.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0),
               Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1), Vec3(0, 1, 1)};
   f.n_cells = 1;
-  const Index faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                             {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  // The bottom face split into two triangles: seven faces, no standard cell shape.
+  const std::vector<std::vector<Index>> faces = {{0, 3, 2}, {0, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   for (const auto& n : faces) f.add_face(n, 0, -1, -1);
   const Mesh poly = Mesh::from_faces(f);
   const fs::path dir = fresh_dir("tecplot_refuse");

@@ -132,7 +132,7 @@ TEST(Vtu, PolygonsRoundTrip) {
   EXPECT_NEAR(Mesh::from_elements(b).total_volume(), 3.0, 1e-12);
 }
 
-// A unit cube as one polyhedron: written with faces/faceoffsets; the reader refuses it clearly.
+// A unit cube with a split face, a polyhedron: written with faces/faceoffsets; the reader refuses it clearly.
 TEST(Vtu, PolyhedraAreWrittenWithFaceStreams) {
   FaceBlock f;
   f.dimension = 3;
@@ -140,8 +140,9 @@ TEST(Vtu, PolyhedraAreWrittenWithFaceStreams) {
               Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 1, 1), Vec3(0, 1, 1)};
   f.n_cells = 1;
   const Index p = f.patch_index("wall");
-  const Index faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                             {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  // The bottom face split into two triangles: seven faces, no standard cell shape.
+  const std::vector<std::vector<Index>> faces = {{0, 3, 2}, {0, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   for (const auto& n : faces) f.add_face(n, 0, -1, p);
   const Mesh m = Mesh::from_faces(f);
   ASSERT_EQ(m.cell_type(0), CellType::polyhedron);

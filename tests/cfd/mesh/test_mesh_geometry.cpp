@@ -212,3 +212,44 @@ TEST(MeshGeometry, BadConnectivityIsAMeshErrorNamingTheCell) {
   c.add_cell(CellType::tetra, t3);
   EXPECT_THROW((void)Mesh::from_elements(c), flapsim::MeshError);
 }
+
+TEST(MeshGeometry, FaceBasedHexPrismPyramidGetTheirTypeAndAUsableNodeOrder) {
+  // A hex, a prism on top of it and a pyramid beside it, described by faces only (as Fluent
+  // does): the rebuilt node lists must be the VTK topology, so an element build from them gives
+  // the same cells.
+  ElementBlock e;
+  e.name = std::string("mixed");
+  e.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1},
+              {0, 1, 1}, {0.5, 0, 1.7}, {0.5, 1, 1.7}, {1.8, 0.5, 0.5}};
+  const Index hex[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  const Index prism[6] = {4, 5, 8, 7, 6, 9};
+  const Index pyramid[5] = {1, 2, 6, 5, 10};
+  e.add_cell(CellType::hexa, hex);
+  e.add_cell(CellType::prism, prism);
+  e.add_cell(CellType::pyramid, pyramid);
+  const Mesh ref = Mesh::from_elements(e);
+  FaceBlock fb;
+  fb.name = ref.name();
+  fb.points = ref.points();
+  fb.n_cells = ref.n_cells();
+  for (Index f = 0; f < ref.n_faces(); ++f) {
+    std::vector<Index> nodes(ref.face_nodes(f).begin(), ref.face_nodes(f).end());
+    if (f % 2) std::reverse(nodes.begin(), nodes.end());
+    std::rotate(nodes.begin(), nodes.begin() + 1, nodes.end());
+    fb.add_face(nodes, ref.face_owner(f), ref.face_neighbour(f), -1);
+  }
+  const Mesh m = Mesh::from_faces(fb);
+  ElementBlock again;
+  again.name = m.name();
+  again.points = m.points();
+  for (Index c = 0; c < m.n_cells(); ++c) again.add_cell(m.cell_type(c), m.cell_nodes(c));
+  const Mesh rebuilt = Mesh::from_elements(again);
+  EXPECT_EQ(m.cell_type(0), CellType::hexa);
+  EXPECT_EQ(m.cell_type(1), CellType::prism);
+  EXPECT_EQ(m.cell_type(2), CellType::pyramid);
+  EXPECT_EQ(rebuilt.n_internal_faces(), ref.n_internal_faces());
+  for (Index c = 0; c < ref.n_cells(); ++c) {
+    EXPECT_NEAR(m.cell_volume(c), ref.cell_volume(c), 1e-14);
+    EXPECT_NEAR(rebuilt.cell_volume(c), ref.cell_volume(c), 1e-14);
+  }
+}

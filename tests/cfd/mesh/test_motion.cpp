@@ -101,3 +101,24 @@ TEST(Motion, PoseInverseRecoversTheReferencePoint) {
   EXPECT_TRUE(PrescribedRigidMotion{}.is_static());
   EXPECT_FALSE(motion.is_static());
 }
+
+TEST(Motion, RigidGeometryMapEqualsRecomputedGeometry) {
+  Mesh m = wavy_box_3d();
+  const std::vector<Vec3> ref = m.points();
+  PrescribedRigidMotion motion;
+  motion.translation[2] = {0.1, 0.2, 1.0, 0.0, 0.0};
+  motion.angle = {0.2, 0.5, 1.0, 0.0, 0.0};
+  motion.axis = Vec3(1, -1, 2).normalized();
+  const RigidPose pose = motion.pose(0.3);
+  Mesh mapped = m, recomputed = m;
+  mapped.move_points_rigidly(moved_points(ref, pose), pose.rotation, pose.pivot + pose.translation - pose.rotation * pose.pivot);
+  recomputed.move_points(moved_points(ref, pose));
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    EXPECT_LT((mapped.cell_centroid(c) - recomputed.cell_centroid(c)).norm(), 1e-13);
+    EXPECT_NEAR(mapped.cell_volume(c), recomputed.cell_volume(c), 1e-14);
+  }
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    EXPECT_LT((mapped.face_centroid(f) - recomputed.face_centroid(f)).norm(), 1e-13);
+    EXPECT_LT((mapped.face_area_vector(f) - recomputed.face_area_vector(f)).norm(), 1e-13);
+  }
+}

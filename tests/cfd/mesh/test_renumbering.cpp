@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -63,4 +64,28 @@ TEST(Renumbering, DisconnectedPartsAreAllNumbered) {
   std::sort(sorted.begin(), sorted.end());
   for (Index i = 0; i < m.n_cells(); ++i) EXPECT_EQ(sorted[static_cast<std::size_t>(i)], i);
   EXPECT_EQ(order.back(), m.n_cells() - 1);  // the isolated cell is reached last
+}
+
+TEST(Renumbering, PatchesKeepTheirNamesAndFacesAfterRenumbering) {
+  // An O-grid: merging its seam leaves empty patches (imin, imax) ahead of wall and outer.
+  ElementBlock b = structured_block("ring", 33, 6, 1, [](int i, int j, int) {
+    const double a = 2.0 * M_PI * (i % 32) / 32.0, r = 1.0 + 0.2 * j;
+    return Vec3(r * std::cos(a), r * std::sin(a), 0.0);
+  });
+  merge_coincident_points(b, 1e-12);
+  rename_patches(b, {"jmin"}, "wall");
+  rename_patches(b, {"jmax"}, "outer");
+  Mesh m = Mesh::from_elements(b);
+  ASSERT_EQ(m.patches()[static_cast<std::size_t>(m.find_patch("imin"))].size, 0);
+  const auto wall = m.patches()[static_cast<std::size_t>(m.find_patch("wall"))];
+  for (Index f = wall.start; f < wall.start + wall.size; ++f) EXPECT_EQ(m.face_patch(f), m.find_patch("wall"));
+  m.renumber_cells(breadth_first_order(m, 40));
+  for (const char* name : {"wall", "outer"}) {
+    const auto p = m.patches()[static_cast<std::size_t>(m.find_patch(name))];
+    EXPECT_EQ(p.size, 32) << name;
+    for (Index f = p.start; f < p.start + p.size; ++f) {
+      const double r = m.face_centroid(f).norm();
+      EXPECT_NEAR(r, std::string(name) == "wall" ? std::cos(M_PI / 32) : 2.0 * std::cos(M_PI / 32), 1e-12);
+    }
+  }
 }

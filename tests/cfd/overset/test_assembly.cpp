@@ -2,6 +2,8 @@
 // fields, for one and two moving bodies and for nested layers, over many steps of motion.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "fixtures.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -160,4 +162,62 @@ TEST(Assembly, BadTopologyIsAConfigError) {
   meshes.push_back(fixtures::o_grid(0.15, 0.3, 16, 4));
   EXPECT_THROW(overset::OversetGrid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(1, 0.1)}),
                flapsim::ConfigError);
+}
+
+TEST(Assembly, WarmStartedAssemblyEqualsAColdOne) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 90));
+  meshes.push_back(fixtures::o_grid(0.1, 0.35, 72, 18));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.05)});
+  mesh::PrescribedRigidMotion m;
+  m.translation[0] = {0.0, 0.0, 0.0, 0.0, 0.13};
+  m.angle = {0.0, 0.0, 0.0, 0.0, 0.7};
+  overset::Assembly warm, cold;
+  for (int step = 0; step < 6; ++step) {
+    grid.set_pose(1, m.pose(0.1 * step));
+    grid.assemble({}, warm);
+  }
+  grid.forget_history();
+  grid.assemble({}, cold);
+  EXPECT_EQ(warm.status, cold.status);
+  EXPECT_EQ(warm.stencils.receiver_cell.size(), cold.stencils.receiver_cell.size());
+  // Same receivers with the same donors and weights (order may differ: compare per receiver).
+  auto by_receiver = [](const overset::Assembly& a) {
+    std::map<std::pair<int, mesh::Index>, std::vector<std::pair<mesh::Index, double>>> s;
+    for (std::size_t r = 0; r < a.stencils.size(); ++r)
+      for (mesh::Index k = a.stencils.offsets[r]; k < a.stencils.offsets[r + 1]; ++k)
+        s[{a.stencils.receiver_block[r], a.stencils.receiver_cell[r]}].emplace_back(
+            a.stencils.donor_cells[static_cast<std::size_t>(k)], a.stencils.weights[static_cast<std::size_t>(k)]);
+    return s;
+  };
+  const auto sw = by_receiver(warm), sc = by_receiver(cold);
+  ASSERT_EQ(sw.size(), sc.size());
+  for (const auto& [key, donors] : sw) {
+    ASSERT_TRUE(sc.count(key));
+    ASSERT_EQ(donors.size(), sc.at(key).size());
+    for (std::size_t k = 0; k < donors.size(); ++k) {
+      EXPECT_EQ(donors[k].first, sc.at(key)[k].first);
+      EXPECT_NEAR(donors[k].second, sc.at(key)[k].second, 1e-12);
+    }
+  }
+}
+
+TEST(Assembly, DeformedThenPlacedBlockGetsConsistentGeometry) {
+  std::vector<mesh::Mesh> meshes;
+  meshes.push_back(fixtures::box_2d("background", 1.0, 60));
+  meshes.push_back(fixtures::o_grid(0.1, 0.35, 64, 16));
+  overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, fixtures::child_of(0, 0.05)});
+  const mesh::Deformation squeeze = [](const mesh::Vec3& x, double t) {
+    return mesh::Vec3(0.1 * t * x.x(), -0.05 * t * x.y(), 0.0);
+  };
+  grid.deform(1, mesh::moved_points(grid.reference_points(1), mesh::RigidPose{}, squeeze, 1.0));
+  expect_consistent(grid, grid.assemble({}), true);
+  EXPECT_THROW(grid.deform(1, {}), flapsim::MeshError);  // wrong count: nothing changes
+  mesh::RigidPose pose;
+  pose.translation = mesh::Vec3(0.2, -0.1, 0.0);
+  grid.set_pose(1, pose);
+  const mesh::Mesh fresh = fixtures::o_grid(0.1, 0.35, 64, 16, pose.translation);
+  for (mesh::Index c = 0; c < fresh.n_cells(); ++c)
+    ASSERT_LT((grid.mesh(1).cell_centroid(c) - fresh.cell_centroid(c)).norm(), 1e-12);
+  expect_consistent(grid, grid.assemble({}), true);
 }

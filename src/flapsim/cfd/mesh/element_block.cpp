@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <unordered_map>
 
@@ -84,7 +85,9 @@ Index merge_coincident_points(ElementBlock& block, double tolerance) {
   // Hash grid of cell size 2 tolerance: coincident points are in the same or adjacent cells.
   struct KeyHash {
     std::size_t operator()(const std::array<long long, 3>& k) const {
-      return static_cast<std::size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      // Unsigned arithmetic: the products wrap by design (signed overflow would be undefined).
+      const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
+      return static_cast<std::size_t>(u(k[0]) * 73856093ULL ^ u(k[1]) * 19349663ULL ^ u(k[2]) * 83492791ULL);
     }
   };
   const double h = 2.0 * tolerance;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -93,12 +94,70 @@ void face_geometry(int dimension, const std::vector<Vec3>& x, std::span<const In
   centroid = sum_weight != 0.0 ? Vec3(sum_moment / sum_weight) : centre;
 }
 
+/// VTK node order of a hexahedron, prism or pyramid given by its faces (Fluent files list faces
+/// only): a base face in its own order, then the node across the side edges from each base node
+/// (or the apex). The topology is what matters; orientation is fixed geometrically later.
+std::optional<std::pair<CellType, std::vector<Index>>> standard_shape(
+    const std::vector<Index>& faces, const std::vector<Index>& offsets, const std::vector<Index>& nodes) {
+  int tris = 0, quads = 0;
+  for (Index f : faces) {
+    const Index n = offsets[f + 1] - offsets[f];
+    tris += n == 3;
+    quads += n == 4;
+  }
+  const int n_faces = static_cast<int>(faces.size());
+  CellType type;
+  if (quads == 6 && n_faces == 6) type = CellType::hexa;
+  else if (tris == 2 && quads == 3 && n_faces == 5) type = CellType::prism;
+  else if (tris == 4 && quads == 1 && n_faces == 5) type = CellType::pyramid;
+  else return std::nullopt;
+  const Index base_size = type == CellType::prism ? 3 : 4;
+  Index base = -1;
+  for (Index f : faces)
+    if (offsets[f + 1] - offsets[f] == base_size) {
+      base = f;
+      break;
+    }
+  std::vector<Index> order(nodes.begin() + offsets[base], nodes.begin() + offsets[base + 1]);
+  auto in_base = [&](Index v) { return std::find(order.begin(), order.begin() + base_size, v) != order.begin() + base_size; };
+  if (type == CellType::pyramid) {
+    for (Index f : faces)
+      for (Index i = offsets[f]; i < offsets[f + 1]; ++i)
+        if (!in_base(nodes[i])) {
+          order.push_back(nodes[i]);
+          return std::make_pair(type, order);
+        }
+    return std::nullopt;
+  }
+  // For each base node, the other end of its edge that leaves the base.
+  for (Index k = 0; k < base_size; ++k) {
+    const Index v = order[static_cast<std::size_t>(k)];
+    Index partner = -1;
+    for (Index f : faces) {
+      if (f == base) continue;
+      const Index n = offsets[f + 1] - offsets[f];
+      for (Index i = 0; i < n && partner < 0; ++i) {
+        if (nodes[offsets[f] + i] != v) continue;
+        for (Index nb : {nodes[offsets[f] + (i + 1) % n], nodes[offsets[f] + (i + n - 1) % n]})
+          if (!in_base(nb)) partner = nb;
+      }
+      if (partner >= 0) break;
+    }
+    if (partner < 0) return std::nullopt;
+    order.push_back(partner);
+  }
+  std::vector<Index> unique = order;
+  std::sort(unique.begin(), unique.end());
+  if (std::unique(unique.begin(), unique.end()) != unique.end()) return std::nullopt;
+  return std::make_pair(type, order);
+}
+
 }  // namespace
 
 Index Mesh::face_patch(Index f) const {
   if (f < n_internal_faces_) return kNone;
   for (std::size_t p = 0; p < patches_.size(); ++p)
-    if (f < patches_[p].start + patches_[p].size) return static_cast<Index>(p);
+    if (f >= patches_[p].start && f < patches_[p].start + patches_[p].size) return static_cast<Index>(p);
   return kNone;
 }
 
@@ -271,7 +330,7 @@ Mesh Mesh::from_faces(const FaceBlock& block) {
                                     nodes[i], n_points));
     Index c0 = block.face_cell0[f], c1 = block.face_cell1[f];
     if (c0 < 0) std::swap(c0, c1);
-    if (c0 < 0 || c0 >= block.n_cells || c1 >= block.n_cells || c0 == c1)
+    if (c0 < 0 || c0 >= block.n_cells || c1 < -1 || c1 >= block.n_cells || c0 == c1)
       throw MeshError(fmt::format("mesh '{}': face {} has cells {} and {} (of {})", block.name, f,
                                   block.face_cell0[f], block.face_cell1[f], block.n_cells));
     owner[f] = c0;
@@ -335,6 +394,9 @@ Mesh Mesh::from_faces(const FaceBlock& block) {
         const Vec3 b = block.points[cn[2]] - block.points[cn[0]];
         const Vec3 d = block.points[cn[3]] - block.points[cn[0]];
         if (a.cross(b).dot(d) < 0) std::swap(cn[1], cn[2]);
+      } else if (const auto standard = standard_shape(fc, offsets, nodes)) {
+        type = standard->first;
+        cn = standard->second;
       }
     }
     mesh.cell_types_.push_back(type);

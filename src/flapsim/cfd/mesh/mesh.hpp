@@ -31,7 +31,7 @@ class Mesh {
   Mesh() = default;
 
   /// Builds faces by matching the cells' local faces; boundary faces take the patch of the
-  /// file's boundary face with the same nodes, else "unassigned". Throws MeshError on cells with
+  /// file's boundary face with the same nodes, else block.default_patch ("unassigned"). Throws MeshError on cells with
   /// bad node indices, faces shared by more than two cells, or degenerate cells.
   static Mesh from_elements(const ElementBlock& block);
   /// Builds the mesh of a face-based description (Fluent).

@@ -62,6 +62,9 @@ OversetGrid::OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs)
       throw ConfigError(fmt::format("block '{}': fringe_layers = {} (1..4)",
                                     meshes_[static_cast<std::size_t>(b)].name(), s.fringe_layers));
     if (b > 127) throw ConfigError("overset grid: at most 128 blocks");
+    if (meshes_[static_cast<std::size_t>(b)].n_cells() == 0)
+      throw MeshError(fmt::format("overset grid: block {} ('{}') has no cells", b,
+                                  meshes_[static_cast<std::size_t>(b)].name()));
     if (meshes_[static_cast<std::size_t>(b)].dimension() != meshes_[0].dimension())
       throw MeshError(fmt::format("block '{}' is {}D in a {}D case", meshes_[static_cast<std::size_t>(b)].name(),
                                   meshes_[static_cast<std::size_t>(b)].dimension(), meshes_[0].dimension()));
@@ -76,11 +79,20 @@ OversetGrid::OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs)
   for (const auto& m : meshes_) queued_.emplace_back(static_cast<std::size_t>(m.n_cells()), 0);
   previous_point_hosts_.resize(meshes_.size());
   poses_.resize(meshes_.size());
+  deformed_.assign(meshes_.size(), 0);
 }
 
 void OversetGrid::set_pose(int b, const mesh::RigidPose& pose) {
   auto& m = meshes_[static_cast<std::size_t>(b)];
   auto& current = poses_[static_cast<std::size_t>(b)];
+  if (deformed_[static_cast<std::size_t>(b)]) {
+    // The geometry is the deformed one: rebuild it from the placed reference nodes.
+    m.move_points(mesh::moved_points(reference_[static_cast<std::size_t>(b)], pose));
+    deformed_[static_cast<std::size_t>(b)] = 0;
+    current = pose;
+    locators_[static_cast<std::size_t>(b)].moved(pose, true);
+    return;
+  }
   // Nodes from the reference configuration (no drift); the geometry by the step's rigid map
   // x_new = R_d x_cur + t_d, R_d = R_new R_cur^T.
   const mesh::Mat3 r_d = pose.rotation * current.rotation.transpose();
@@ -92,8 +104,9 @@ void OversetGrid::set_pose(int b, const mesh::RigidPose& pose) {
 }
 
 void OversetGrid::deform(int b, std::vector<Vec3> points) {
+  meshes_[static_cast<std::size_t>(b)].move_points(std::move(points));  // throws before any change
   poses_[static_cast<std::size_t>(b)] = mesh::RigidPose{};
-  meshes_[static_cast<std::size_t>(b)].move_points(std::move(points));
+  deformed_[static_cast<std::size_t>(b)] = 1;
   locators_[static_cast<std::size_t>(b)].moved(mesh::RigidPose{}, true);
 }
 

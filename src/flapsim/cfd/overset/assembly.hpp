@@ -93,9 +93,11 @@ class OversetGrid {
   const BlockSpec& spec(int b) const { return specs_[static_cast<std::size_t>(b)]; }
   const std::vector<Vec3>& reference_points(int b) const { return reference_[static_cast<std::size_t>(b)]; }
 
-  /// Places block b rigidly (relative to its as-read reference configuration).
+  /// Places block b rigidly (relative to its as-read reference configuration; after deform()
+  /// this places the undeformed reference again).
   void set_pose(int b, const mesh::RigidPose& pose);
-  /// Gives block b new node positions (prescribed deformation).
+  /// Gives block b new node positions (a prescribed deformation, placement included: e.g.
+  /// mesh::moved_points(reference_points(b), pose, deformation, t)).
   void deform(int b, std::vector<Vec3> points);
 
   /// Assembles all blocks. Throws MeshError for a failed cut, and for orphans unless
@@ -115,6 +117,7 @@ class OversetGrid {
   std::vector<BlockSpec> specs_;
   std::vector<std::vector<Vec3>> reference_;
   std::vector<mesh::RigidPose> poses_;  ///< current placement of each block
+  std::vector<char> deformed_;          ///< block's geometry comes from deform(), not a pose
   std::vector<CellLocator> locators_;
   std::vector<std::vector<Index>> previous_point_hosts_;  ///< per block: its cut's point hosts
   std::vector<std::vector<Index>> previous_host_;         ///< per block, per cell: last host

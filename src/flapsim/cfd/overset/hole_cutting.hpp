@@ -28,7 +28,8 @@ struct CutSpec {
   std::string wall_patch;             ///< b_in (seed of the flood fill), "" if the block is solid
   double transition_width = 0.0;      ///< d0 [m]
   /// Sample points per b_out face edge for the search method: 0 = face centroids only
-  /// (Table 4.2 step 1), -1 = automatic (more where b_out is coarser than the parent, §5.5).
+  /// (Table 4.2 step 1), n >= 2 = n per edge on every face, -1 = automatic (samples at half a
+  /// parent cell where b_out is coarser than that, §5.5). 1 is the same as 0.
   int auxiliary_points = -1;
 };
 

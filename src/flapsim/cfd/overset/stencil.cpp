@@ -10,7 +10,8 @@ namespace flapsim::cfd::overset {
 
 namespace {
 
-void inverse_distance(const Vec3& x, std::span<const Vec3> donors, std::span<double> w) {
+// Returns true when a donor sits on the receiver (all weight on it: exact for any field).
+bool inverse_distance(const Vec3& x, std::span<const Vec3> donors, std::span<double> w) {
   // A donor at the receiver's centroid takes the whole weight (the limit of d^-1).
   double sum = 0.0;
   double scale = 0.0;
@@ -22,12 +23,13 @@ void inverse_distance(const Vec3& x, std::span<const Vec3> donors, std::span<dou
     if (w[k] <= 1e-12 * scale) {
       std::fill(w.begin(), w.end(), 0.0);
       w[k] = 1.0;
-      return;
+      return true;
     }
     w[k] = 1.0 / w[k];
     sum += w[k];
   }
   for (double& v : w) v /= sum;
+  return false;
 }
 
 }  // namespace
@@ -35,8 +37,8 @@ void inverse_distance(const Vec3& x, std::span<const Vec3> donors, std::span<dou
 bool stencil_weights(InterpolationScheme scheme, int dimension, const Vec3& x,
                      std::span<const Vec3> donors, std::span<double> weights) {
   assert(weights.size() == donors.size() && !donors.empty());
-  inverse_distance(x, donors, weights);
-  if (scheme == InterpolationScheme::inverse_distance) return true;
+  if (inverse_distance(x, donors, weights) || scheme == InterpolationScheme::inverse_distance)
+    return true;
   const std::size_t n = donors.size();
   const int m = dimension + 1;
   if (n < static_cast<std::size_t>(m)) return false;
