@@ -5,6 +5,7 @@
 /// shortest round-trip number formatting. Not part of the public interface.
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <system_error>
 
 #include "flapsim/core/error.hpp"
@@ -54,6 +56,29 @@ inline bool parse_int(std::string_view tok, long long& value, int base = 10) {
   if (tok.empty()) return false;
   auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), value, base);
   return ec == std::errc() && ptr == tok.data() + tok.size();
+}
+
+/// Parses a whole token as a value of T: integers also accept a whole-valued real ("3.0",
+/// as some writers print connectivity), reals any number parse_double takes.
+template <class T>
+bool parse_value(std::string_view tok, T& out) {
+  double d = 0;
+  if constexpr (std::is_integral_v<T>) {
+    long long v = 0;
+    if (parse_int(tok, v)) {
+      out = static_cast<T>(v);
+      return true;
+    }
+    if (parse_double(tok, d) && d == std::floor(d) && std::fabs(d) < 9e15) {
+      out = static_cast<T>(d);
+      return true;
+    }
+    return false;
+  } else {
+    if (!parse_double(tok, d)) return false;
+    out = static_cast<T>(d);
+    return true;
+  }
 }
 
 /// Appends the shortest decimal form that reads back to the same double.

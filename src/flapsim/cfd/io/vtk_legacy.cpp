@@ -179,25 +179,11 @@ class LegacyParser {
     if (!binary_) {
       for (std::uint64_t i = 0; i < n; ++i) {
         const std::string_view tok = cur_.required_token(std::string("a value of the ") + std::string(what));
-        double d = 0;
-        long long v = 0;
-        if constexpr (std::is_integral_v<T>) {
-          if (detail::parse_int(tok, v)) {
-            out.push_back(static_cast<T>(v));
-            continue;
-          }
-          if (detail::parse_double(tok, d) && d == std::floor(d) && std::fabs(d) < 9e15) {
-            out.push_back(static_cast<T>(d));
-            continue;
-          }
-          fail("expected an integer in the " + std::string(what) + ", found '" +
-               TextCursor::shorten(tok) + "'");
-        } else {
-          if (!detail::parse_double(tok, d))
-            fail("expected a number in the " + std::string(what) + ", found '" +
-                 TextCursor::shorten(tok) + "'");
-          out.push_back(static_cast<T>(d));
-        }
+        T value{};
+        if (!detail::parse_value(tok, value))
+          fail(std::string(std::is_integral_v<T> ? "expected an integer" : "expected a number") +
+               " in the " + std::string(what) + ", found '" + TextCursor::shorten(tok) + "'");
+        out.push_back(value);
       }
       return out;
     }

@@ -208,23 +208,11 @@ class VtuReader {
       while (!cur.at_end()) {
         const std::string_view tok = cur.token();
         if (out.size() == expected) fail(where + ": more values than the " + std::to_string(expected) + " expected");
-        double d = 0;
-        long long v = 0;
-        if constexpr (std::is_integral_v<T>) {
-          if (detail::parse_int(tok, v)) {
-            out.push_back(static_cast<T>(v));
-            continue;
-          }
-          if (detail::parse_double(tok, d) && d == std::floor(d) && std::fabs(d) < 9e15) {
-            out.push_back(static_cast<T>(d));
-            continue;
-          }
-          fail(where + ": expected an integer, found '" + TextCursor::shorten(tok) + "'");
-        } else {
-          if (!detail::parse_double(tok, d))
-            fail(where + ": expected a number, found '" + TextCursor::shorten(tok) + "'");
-          out.push_back(static_cast<T>(d));
-        }
+        T value{};
+        if (!detail::parse_value(tok, value))
+          fail(where + (std::is_integral_v<T> ? ": expected an integer, found '" : ": expected a number, found '") +
+               TextCursor::shorten(tok) + "'");
+        out.push_back(value);
       }
       if (out.size() != expected)
         fail(where + ": " + std::to_string(out.size()) + " values, expected " + std::to_string(expected));
