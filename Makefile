@@ -34,6 +34,7 @@ demo: build
 	$(FLAPSIM) mav cases/mav/mav2_underwater_test1.yaml --out $(DEMO_DIR)/mav2-underwater
 	$(FLAPSIM) plot $(DEMO_DIR)/mav2-underwater
 	$(FLAPSIM) mesh assemble cases/cfd/overset_moving_cylinder.yaml --out $(DEMO_DIR)/overset-cylinder
+	$(FLAPSIM) plot $(DEMO_DIR)/overset-cylinder
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
 
 bench: build

@@ -8,16 +8,22 @@ lift_components.png, moments.png and power.png, in plotting units (ms, deg,
 mN, uN*m, mW). A vehicle run (columns x_b[m], ...) gives body_position.png,
 body_attitude.png, wing_angles.png, drive_torques.png, wing_forces.png,
 path.png (the x-z plane) and flight.gif (an animation of the body in the x-z
-plane). A sweep directory holds ``sweep.csv``; it gives sweep.png.
+plane). A sweep directory holds ``sweep.csv``; it gives sweep.png. An overset
+run of ``flapsim mesh assemble`` holds ``assembly.csv`` and one ``<block>.pvd``
+series per block; it gives assembly_counts.png (cells per status and the
+assembly time against t) and, for 2D cases, assembly_<k>.png per time: one
+panel per block, its cells coloured by status (hidden, active, fringe).
 PNGs go to RUN_DIR/plots unless --out is given; each path written is printed.
 Bad input ends with a one-line ``flapsim plot: <reason>`` on stderr.
 """
 
 import argparse
+import base64
 import csv
 import json
 import math
 import sys
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import matplotlib
@@ -398,6 +404,114 @@ def sweep_figure(varied, data, results):
     return fig
 
 
+VTK_NUMPY = {"Float64": "<f8", "Float32": "<f4", "Int64": "<i8", "Int32": "<i4",
+             "UInt8": "u1", "UInt64": "<u8", "UInt32": "<u4"}
+STATUS_COLOURS = {0: "#d9d9d9", 1: "#4c72b0", 2: "#dd8452"}  # hidden, active, fringe
+
+
+def read_vtu_arrays(path):
+    """Points, cell node lists and cell fields of a .vtu written by flapsim (base64 binary
+    DataArrays with UInt64 headers, or ascii)."""
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError) as e:
+        raise PlotError(f"{path}: cannot read: {e}") from e
+    header = np.dtype("<u8" if root.get("header_type", "UInt32") == "UInt64" else "<u4")
+
+    def values(da):
+        dtype = np.dtype(VTK_NUMPY.get(da.get("type"), "<f8"))
+        text = (da.text or "").strip()
+        if da.get("format") == "ascii":
+            return np.array(text.split(), dtype=dtype)
+        raw = base64.b64decode(text)
+        size = int(np.frombuffer(raw[:header.itemsize], dtype=header)[0])
+        return np.frombuffer(raw[header.itemsize:header.itemsize + size], dtype=dtype)
+
+    piece = root.find("UnstructuredGrid/Piece")
+    if piece is None:
+        raise PlotError(f"{path}: no UnstructuredGrid piece")
+    arrays = {da.get("Name"): values(da) for da in piece.iter("DataArray")}
+    for key in ("Points", "connectivity", "offsets", "status"):
+        if key not in arrays:
+            raise PlotError(f"{path}: no '{key}' array")
+    return arrays["Points"].reshape(-1, 3), arrays["connectivity"], arrays["offsets"], arrays
+
+
+def read_pvd(path):
+    """(time, file) entries of a .pvd collection."""
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError) as e:
+        raise PlotError(f"{path}: cannot read: {e}") from e
+    return [(float(d.get("timestep")), path.parent / d.get("file")) for d in root.iter("DataSet")]
+
+
+def assembly_counts_figure(path):
+    header, rows = read_table(path)
+    data = numeric_columns(path, header, rows, header)
+    t = data["t[s]"]
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for column in header:
+        if column.startswith(("hidden_", "fringe_")):
+            ax1.plot(t, data[column], marker="o", label=column.split("[")[0])
+    ax1.set_ylabel("cells")
+    ax1.legend(fontsize=8)
+    ax1.set_title("overset assembly")
+    ax2.plot(t, 1e3 * data["assembly_time[s]"], marker="o", label="total")
+    ax2.plot(t, 1e3 * data["cut_time[s]"], marker="o", label="hole cut")
+    ax2.plot(t, 1e3 * data["donor_time[s]"], marker="o", label="donors + stencils")
+    ax2.set_ylabel("time [ms]")
+    ax2.set_xlabel("t [s]")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def assembly_figure(blocks, k, t):
+    """One panel per block at assembly k, its cells coloured by status (holes in grey)."""
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import Patch as LegendPatch
+
+    n = len(blocks)
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 4.4), squeeze=False)
+    for ax, (name, entries) in zip(axes[0], blocks):
+        points, conn, offsets, arrays = read_vtu_arrays(entries[k][1])
+        status = arrays["status"].astype(int)
+        starts = np.concatenate(([0], offsets[:-1]))
+        polys = [points[conn[a:b], :2] for a, b in zip(starts, offsets)]
+        colours = [STATUS_COLOURS.get(v, "k") for v in status]
+        ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="k", linewidths=0.05))
+        lo, hi = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_title(f"{name}: {np.sum(status == 0)} hidden, {np.sum(status == 2)} fringe", fontsize=9)
+    axes[0][0].set_ylabel("y [m]")
+    fig.legend(handles=[LegendPatch(color=STATUS_COLOURS[s], label=lab)
+                        for s, lab in ((0, "hidden"), (1, "active"), (2, "fringe"))],
+               loc="lower center", ncol=3, fontsize=8)
+    fig.suptitle(f"overset cell status at t = {t:g} s")
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    return fig
+
+
+def overset_plots(run_dir, out_dir):
+    yield save(assembly_counts_figure(run_dir / "assembly.csv"), out_dir / "assembly_counts.png")
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        names = list(summary["results"]["blocks"].keys())
+        dims = {n: summary["results"]["blocks"][n]["dimension"] for n in names}
+    except (OSError, KeyError, ValueError) as e:
+        raise PlotError(f"{run_dir / 'summary.json'}: no block list: {e}") from e
+    if any(d != 2 for d in dims.values()):
+        return  # 3D: open the .pvd series in ParaView
+    blocks = [(n, read_pvd(run_dir / f"{n}.pvd")) for n in names]
+    steps = min(len(e) for _, e in blocks)
+    for k in range(steps):
+        yield save(assembly_figure(blocks, k, blocks[0][1][k][0]), out_dir / f"assembly_{k:05d}.png")
+
+
 def save(fig, path):
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -408,8 +522,12 @@ def make_plots(run_dir, out_dir):
     """Read RUN_DIR, then write its figures into out_dir; yield each path."""
     timeseries_csv = run_dir / "timeseries.csv"
     sweep_csv = run_dir / "sweep.csv"
+    if (run_dir / "assembly.csv").is_file():
+        out_dir.mkdir(parents=True, exist_ok=True)
+        yield from overset_plots(run_dir, out_dir)
+        return
     if not (timeseries_csv.is_file() or sweep_csv.is_file()):
-        raise PlotError(f"{run_dir}: neither timeseries.csv nor sweep.csv found")
+        raise PlotError(f"{run_dir}: none of timeseries.csv, sweep.csv, assembly.csv found")
 
     series = sweep = None
     if timeseries_csv.is_file():

@@ -6,7 +6,7 @@
 namespace flapsim::cli {
 
 void register_plot(CLI::App& app) {
-  auto* cmd = app.add_subcommand("plot", "PNG figures of a run or sweep directory");
+  auto* cmd = app.add_subcommand("plot", "PNG figures of a run, sweep or overset-assembly directory");
   struct Opts {
     std::string run_dir;
     CommonOptions common;

@@ -112,7 +112,7 @@ flapsim_cli_test(plot_sweep_directory_writes_sweep_png 0 [[^$]]
   --check [[test "$(head -c 4 @TMP@/pngs/sweep.png | tail -c 3)" = PNG]]
   -- ${FLAPSIM} plot @TMP@/sweep --out @TMP@/pngs --quiet)
 flapsim_cli_test(plot_empty_directory_fails 1
-  [[^flapsim plot: .*empty: neither timeseries\.csv nor sweep\.csv found]]
+  [[^flapsim plot: .*empty: none of timeseries\.csv, sweep\.csv, assembly\.csv found]]
   --pre [[mkdir @TMP@/empty]]
   --check [[test ! -e @TMP@/empty/plots]]
   -- ${FLAPSIM} plot @TMP@/empty)
@@ -181,3 +181,7 @@ flapsim_cli_test(mesh_assemble_unknown_key_is_named 1 [[unknown key 'blocks\.cyl
      --set blocks.cylinder.transition_widht=0.01)
 flapsim_cli_test(mesh_assemble_bad_parent_is_named 1 [[blocks\.cylinder\.parent.*'nowhere' is not a block]]
   -- ${FLAPSIM} mesh assemble ${CFD}/overset_moving_cylinder.yaml --out @TMP@/run --set blocks.cylinder.parent=nowhere)
+flapsim_cli_test(plot_overset_run_draws_every_block 0 [[^$]] --stdout [[assembly_00001\.png]]
+  --pre "${FLAPSIM} mesh assemble ${CFD}/overset_nested_ellipse.yaml --out @TMP@/run --time 0 --time 0.5 -q"
+  --check "test -s @TMP@/run/plots/assembly_counts.png && test -s @TMP@/run/plots/assembly_00000.png"
+  -- ${FLAPSIM} plot @TMP@/run)
