@@ -185,3 +185,11 @@ flapsim_cli_test(plot_overset_run_draws_every_block 0 [[^$]] --stdout [[assembly
   --pre "${FLAPSIM} mesh assemble ${CFD}/overset_nested_ellipse.yaml --out @TMP@/run --time 0 --time 0.5 -q"
   --check "test -s @TMP@/run/plots/assembly_counts.png && test -s @TMP@/run/plots/assembly_00000.png"
   -- ${FLAPSIM} plot @TMP@/run)
+flapsim_cli_test(mesh_assemble_bending_wing 0 [[0 orphans]]
+  --check "test $(wc -l < @TMP@/run/assembly.csv) -eq 4"
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_nested_ellipse.yaml --out @TMP@/run --time 0 --time 0.25 --time 0.5
+     "--set=blocks.wing.deformation={type: bend, amplitude: 4 mm, length: 0.05 m, root: [0, 0], span_axis: [1, 0], direction: [0, 1], frequency: 1 Hz}")
+flapsim_cli_test(mesh_assemble_inverting_deformation_fails 1 [[^flapsim: error: assembly at t = 0\.25 s: .*degenerate or inverted]]
+  --check "test $(wc -l < @TMP@/run/assembly.csv) -eq 2"
+  -- ${FLAPSIM} mesh assemble ${CFD}/overset_nested_ellipse.yaml --out @TMP@/run --time 0 --time 0.25
+     "--set=blocks.wing.deformation={type: bend, amplitude: 0.05 m, length: 0.01 m, root: [0.05, 0], span_axis: [1, 0], direction: [1, 0], frequency: 1 Hz}")

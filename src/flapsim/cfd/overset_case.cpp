@@ -13,6 +13,7 @@
 #include "flapsim/cfd/io/mesh_file.hpp"
 #include "flapsim/cfd/mesh/renumbering.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
+#include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::cfd {
@@ -70,6 +71,44 @@ mesh::PrescribedRigidMotion parse_motion(const Node& n, int dim) {
   }
   n.finish();
   return m;
+}
+
+// Prescribed deformations of the reference nodes (before the rigid placement), for deforming
+// bodies like the cylinder of Fig. 4.20 (c, d) and bending wings:
+//   pulsate: d = a sin(2 pi f t + phase) (x - centre)            (uniform breathing)
+//   bend:    d = A sin(2 pi f t + phase) ((x - root) . e_span / length)^2 e_dir
+mesh::Deformation parse_deformation(const Node& n, int dim) {
+  const std::string type = n.choice_or("type", {"pulsate", "bend"}, "pulsate");
+  const double frequency = n.quantity_or("frequency", kFrequency, 0.0, Bounds::non_negative());
+  const double phase = n.quantity_or("phase", kAngle, 0.0, Bounds::any());
+  const auto d = static_cast<std::size_t>(dim);
+  const double omega = 2.0 * constants::pi * frequency;
+  mesh::Deformation f;
+  if (type == "pulsate") {
+    const double a = n.quantity("amplitude", kOne, Bounds::closed(-0.5, 0.5));
+    const mesh::Vec3 centre = vec(n.vector_or("centre", kLength, d, std::vector<double>(d, 0.0)));
+    f = [=](const mesh::Vec3& x, double t) -> mesh::Vec3 {
+      return a * std::sin(omega * t + phase) * (x - centre);
+    };
+  } else {
+    const double amplitude = n.quantity("amplitude", kLength, Bounds::any());
+    const double length = n.quantity("length", kLength, Bounds::positive());
+    const mesh::Vec3 root = vec(n.vector_or("root", kLength, d, std::vector<double>(d, 0.0)));
+    mesh::Vec3 span = vec(n.vector_or("span_axis", kOne, d, dim == 2 ? std::vector<double>{1, 0}
+                                                                     : std::vector<double>{0, 0, 1}));
+    mesh::Vec3 dir = vec(n.vector_or("direction", kOne, d, dim == 2 ? std::vector<double>{0, 1}
+                                                                    : std::vector<double>{0, 1, 0}));
+    if (!(span.norm() > 0.0)) n.fail("span_axis", "must not be zero");
+    if (!(dir.norm() > 0.0)) n.fail("direction", "must not be zero");
+    span.normalize();
+    dir.normalize();
+    f = [=](const mesh::Vec3& x, double t) -> mesh::Vec3 {
+      const double s = (x - root).dot(span) / length;
+      return amplitude * std::sin(omega * t + phase) * s * s * dir;
+    };
+  }
+  n.finish();
+  return f;
 }
 
 // A block from one of the generators; `g` is the `generate:` section.
@@ -261,6 +300,10 @@ OversetCase load_overset_case(const std::string& file,
     if (auto mo = b.optional_child("motion")) {
       if (i == 0) mo->fail("", "the background does not move");
       in.motion = parse_motion(*mo, m.dimension());
+    }
+    if (auto de = b.optional_child("deformation")) {
+      if (i == 0) de->fail("", "the background does not deform");
+      in.deformation = parse_deformation(*de, m.dimension());
     }
     b.finish();
     in.mesh = std::move(m);

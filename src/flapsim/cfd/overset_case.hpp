@@ -20,6 +20,7 @@ struct OversetBlockInput {
   mesh::Mesh mesh;
   overset::BlockSpec spec;
   mesh::PrescribedRigidMotion motion;
+  mesh::Deformation deformation;  ///< empty: the block is rigid
   std::string source;  ///< "file <path>" or "generate <type>", for the summary
 };
 

@@ -6,6 +6,7 @@
 
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
+#include "flapsim/core/error.hpp"
 
 using namespace flapsim::cfd::mesh;
 
@@ -121,4 +122,20 @@ TEST(Motion, RigidGeometryMapEqualsRecomputedGeometry) {
     EXPECT_LT((mapped.face_centroid(f) - recomputed.face_centroid(f)).norm(), 1e-13);
     EXPECT_LT((mapped.face_area_vector(f) - recomputed.face_area_vector(f)).norm(), 1e-13);
   }
+}
+
+TEST(Motion, InvertingMotionIsRefusedAndTheMeshIsUnchanged) {
+  Mesh m = wavy_box_3d();
+  const std::vector<Vec3> before = m.points();
+  const std::vector<double> volumes = m.cell_volumes();
+  std::vector<Vec3> folded = before;
+  for (auto& x : folded) x.x() = -x.x() * x.x();  // folds the cells with x < 0.5 over
+  try {
+    m.move_points(folded);
+    FAIL() << "expected MeshError";
+  } catch (const flapsim::MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(m.points(), before);
+  for (Index c = 0; c < m.n_cells(); ++c) EXPECT_EQ(m.cell_volume(c), volumes[static_cast<std::size_t>(c)]);
 }

@@ -73,7 +73,11 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
     sources.push_back(b.source);
   }
   std::vector<mesh::PrescribedRigidMotion> motions;
-  for (const auto& b : c.blocks) motions.push_back(b.motion);
+  std::vector<mesh::Deformation> deformations;
+  for (const auto& b : c.blocks) {
+    motions.push_back(b.motion);
+    deformations.push_back(b.deformation);
+  }
   auto grid = make_overset_grid(c);
 
   nlohmann::json results;
@@ -110,7 +114,10 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
     const double t = c.times[k];
     try {
       for (int b = 1; b < grid->n_blocks(); ++b)
-        if (!motions[static_cast<std::size_t>(b)].is_static() || k == 0)
+        if (const auto& deformation = deformations[static_cast<std::size_t>(b)])
+          grid->deform(b, mesh::moved_points(grid->reference_points(b),
+                                             motions[static_cast<std::size_t>(b)].pose(t), deformation, t));
+        else if (!motions[static_cast<std::size_t>(b)].is_static() || k == 0)
           grid->set_pose(b, motions[static_cast<std::size_t>(b)].pose(t));
       grid->assemble(options, a);
     } catch (const Error& e) {

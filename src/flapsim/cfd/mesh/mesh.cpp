@@ -589,8 +589,16 @@ void Mesh::move_points(std::vector<Vec3> points) {
   if (points.size() != points_.size())
     throw MeshError(fmt::format("mesh '{}': move_points got {} points for {}", name_,
                                 points.size(), points_.size()));
-  points_ = std::move(points);
+  // A motion that inverts a cell is refused and leaves the mesh as it was.
+  std::swap(points_, points);
   update_geometry();
+  try {
+    check_volumes();
+  } catch (const MeshError&) {
+    std::swap(points_, points);
+    update_geometry();
+    throw;
+  }
 }
 
 void Mesh::move_points_rigidly(std::vector<Vec3> points, const Eigen::Matrix3d& rotation,

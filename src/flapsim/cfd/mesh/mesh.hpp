@@ -97,7 +97,8 @@ class Mesh {
   const std::vector<double>& cell_volumes() const { return cell_volumes_; }
   double total_volume() const;
 
-  /// Replaces the node positions (same count) and recomputes the geometry.
+  /// Replaces the node positions (same count) and recomputes the geometry. Throws MeshError
+  /// (and keeps the old positions) if a cell would be inverted or degenerate.
   void move_points(std::vector<Vec3> points);
   /// Replaces the node positions by their image under x -> rotation x + translation (the caller
   /// guarantees it) and maps the geometry instead of recomputing it: a rigidly moving block's
