@@ -106,7 +106,6 @@ void BM_WarmReassemblyAfterRigidStep(benchmark::State& state) {
   report(state, a, c);
 }
 BENCHMARK(BM_WarmReassemblyAfterRigidStep)->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK(BM_WarmReassemblyAfterRigidStep)->Name("profile_warm")->Unit(benchmark::kMillisecond)->Iterations(100);
 
 void BM_RigidMotionOfWingBlock(benchmark::State& state) {
   auto& c = case_table43();

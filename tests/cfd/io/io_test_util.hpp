@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "flapsim/cfd/mesh/element_block.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim_test {
@@ -83,6 +84,13 @@ inline void corruption_sweep(const std::string& content, const fs::path& file,
       spit(file, bad);
       (void)throws_io_error(file, read, "byte " + std::to_string(pos) + " -> '" + r + "'");
     }
+}
+
+/// Boundary faces of an element block in the patch called `name`.
+inline long patch_faces(const flapsim::cfd::mesh::ElementBlock& b, const std::string& name) {
+  long n = 0;
+  for (auto p : b.boundary_face_patch) n += b.patch_names[static_cast<std::size_t>(p)] == name;
+  return n;
 }
 
 }  // namespace flapsim_test

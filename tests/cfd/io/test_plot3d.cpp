@@ -28,12 +28,6 @@ using namespace flapsim_test;
 
 double volume(const ElementBlock& b) { return Mesh::from_elements(b).total_volume(); }
 
-long patch_faces(const ElementBlock& b, const std::string& name) {
-  long n = 0;
-  for (auto p : b.boundary_face_patch) n += b.patch_names[static_cast<std::size_t>(p)] == name;
-  return n;
-}
-
 TEST(Plot3d, TwoBlocks3d) {
   const auto blocks = read_plot3d(mesh_data("plot3d_two_blocks.xyz"));
   ASSERT_EQ(blocks.size(), 2u);

@@ -24,12 +24,6 @@ using flapsim::cfd::mesh::ElementBlock;
 using flapsim::cfd::mesh::Mesh;
 using namespace flapsim_test;
 
-long patch_faces(const ElementBlock& b, const std::string& name) {
-  long n = 0;
-  for (auto p : b.boundary_face_patch) n += b.patch_names[static_cast<std::size_t>(p)] == name;
-  return n;
-}
-
 void expect_mixed_block(const ElementBlock& b) {
   EXPECT_EQ(b.dimension, 3);
   EXPECT_EQ(b.points.size(), 12u);

@@ -30,12 +30,6 @@ using flapsim::cfd::mesh::Mesh;
 using flapsim::cfd::mesh::Vec3;
 using namespace flapsim_test;
 
-long patch_faces(const ElementBlock& b, const std::string& name) {
-  long n = 0;
-  for (auto p : b.boundary_face_patch) n += b.patch_names[static_cast<std::size_t>(p)] == name;
-  return n;
-}
-
 std::string error_of(const fs::path& file) {
   try {
     (void)read_vtu(file);

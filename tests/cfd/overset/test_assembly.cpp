@@ -92,8 +92,7 @@ TEST(Assembly, TwoMovingBodiesStayConsistentOverManySteps) {
     grid.set_pose(2, right.pose(t));
     const auto a = grid.assemble({});
     expect_consistent(grid, a, true);
-    (step == 0 ? cold_steps : warm_steps) += a.search.steps / std::max(1L, a.search.walks) ;
-    if (step == 0) warm_steps = 0;
+    (step == 0 ? cold_steps : warm_steps) += a.search.steps / std::max(1L, a.search.walks);
   }
   // Warm starts from last step's hosts make the average walk shorter than the first (cold) one.
   EXPECT_LT(warm_steps / 30.0, static_cast<double>(cold_steps));

@@ -81,7 +81,7 @@ TEST(DonorSearch, TreeFallbackFindsHostsBehindAHoleIn3D) {
   EXPECT_TRUE(overset::cell_contains(m, host, above, 1e-5));
 }
 
-TEST(DonorSearch, RigidlyMovedBlockIsSearchedWithoutRebuildingTheTree) {
+TEST(DonorSearch, RigidlyMovedBlockIsSearchedThroughItsPose) {
   overset::OversetGrid grid({fixtures::plate_block(1.0, 8, 1.2, 0.4, 1.2)}, {overset::BlockSpec{}});
   mesh::PrescribedRigidMotion motion;
   motion.angle = {0.0, 0.7, 1.0, 0.0, 0.0};

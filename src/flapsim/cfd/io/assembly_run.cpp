@@ -81,6 +81,8 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
   auto grid = make_overset_grid(c);
 
   nlohmann::json results;
+  long total_cells = 0;
+  for (int b = 0; b < grid->n_blocks(); ++b) total_cells += grid->mesh(b).n_cells();
   for (int b = 0; b < grid->n_blocks(); ++b) {
     const auto& m = grid->mesh(b);
     results["blocks"][m.name()] = {{"source", sources[static_cast<std::size_t>(b)]},
@@ -144,8 +146,7 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
     csv.flush();
     results["assemblies"].push_back(assembly_json(*grid, a, t));
     results["memory_bytes_per_cell"] =
-        static_cast<double>(grid->memory_bytes() + a.memory_bytes()) /
-        static_cast<double>([&] { long n = 0; for (int b = 0; b < grid->n_blocks(); ++b) n += grid->mesh(b).n_cells(); return n; }());
+        static_cast<double>(grid->memory_bytes() + a.memory_bytes()) / static_cast<double>(total_cells);
     if (!a.orphans.empty() && !c.options.allow_orphans) {
       const auto& o = a.orphans.front();
       const std::string msg = fmt::format(

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -79,6 +80,27 @@ bool parse_value(std::string_view tok, T& out) {
     out = static_cast<T>(d);
     return true;
   }
+}
+
+/// The real number whose IEEE bits (4 or 8 bytes, already in host order) are `bits`.
+inline double real_from_bits(std::uint64_t bits, int size) {
+  if (size == 4) {
+    const auto b32 = static_cast<std::uint32_t>(bits);
+    float f;
+    std::memcpy(&f, &b32, 4);
+    return f;
+  }
+  double d;
+  std::memcpy(&d, &bits, 8);
+  return d;
+}
+
+/// The integer whose `size` low bytes are `bits`: sign-extended when signed and narrower than
+/// 64 bits. An unsigned 64-bit value above the long long range comes back negative.
+inline long long integer_from_bits(std::uint64_t bits, int size, bool is_signed) {
+  if (is_signed && size < 8 && ((bits >> (8 * size - 1)) & 1))
+    return static_cast<long long>(bits | (~0ULL << (8 * size)));
+  return static_cast<long long>(bits);
 }
 
 /// Appends the shortest decimal form that reads back to the same double.

@@ -200,16 +200,8 @@ class LegacyParser {
     for (std::uint64_t i = 0; i < n; ++i, p += static_cast<std::size_t>(t.size)) {
       std::uint64_t bits = 0;
       for (int k = 0; k < t.size; ++k) bits = (bits << 8) | static_cast<unsigned char>(text[p + k]);
-      double d = 0;
       if (t.is_real) {
-        if (t.size == 4) {
-          const auto b32 = static_cast<std::uint32_t>(bits);
-          float f;
-          std::memcpy(&f, &b32, 4);
-          d = f;
-        } else {
-          std::memcpy(&d, &bits, 8);
-        }
+        const double d = detail::real_from_bits(bits, t.size);
         if constexpr (std::is_integral_v<T>) {
           if (!(d == std::floor(d) && std::fabs(d) < 9e15))
             cur_.fail_at_byte(p, "expected an integer in the " + std::string(what));
@@ -219,12 +211,7 @@ class LegacyParser {
         }
         continue;
       }
-      // Sign-extend signed integers narrower than 64 bits.
-      long long v;
-      if (t.is_signed && t.size < 8 && (bits >> (8 * t.size - 1)) & 1)
-        v = static_cast<long long>(bits | (~0ULL << (8 * t.size)));
-      else
-        v = static_cast<long long>(bits);
+      const long long v = detail::integer_from_bits(bits, t.size, t.is_signed);
       if (!t.is_signed && t.size == 8 && v < 0)
         cur_.fail_at_byte(p, "value too large in the " + std::string(what));
       out.push_back(static_cast<T>(v));
@@ -443,24 +430,20 @@ void write_vtk_legacy(const std::filesystem::path& file, const mesh::Mesh& mesh,
   std::int64_t face_begin = 0;
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c) {
     const auto uc = static_cast<std::size_t>(c);
-    if (a.has_polyhedra && a.faceoffsets[uc] >= 0) {
-      const std::int64_t fe = a.faceoffsets[uc];
-      append_number(cells, static_cast<long long>(fe - face_begin));
-      for (std::int64_t k = face_begin; k < fe; ++k) {
-        cells += ' ';
-        append_number(cells, static_cast<long long>(a.faces[static_cast<std::size_t>(k)]));
-      }
-      size += static_cast<std::size_t>(fe - face_begin) + 1;
-      face_begin = fe;
-    } else {
-      const std::int64_t b = uc == 0 ? 0 : a.offsets[uc - 1];
-      const std::int64_t e = a.offsets[uc];
+    // One CELLS entry: the count, then values [b, e) of `list`.
+    auto append_entry = [&](const auto& list, std::int64_t b, std::int64_t e) {
       append_number(cells, static_cast<long long>(e - b));
       for (std::int64_t k = b; k < e; ++k) {
         cells += ' ';
-        append_number(cells, static_cast<long long>(a.connectivity[static_cast<std::size_t>(k)]));
+        append_number(cells, static_cast<long long>(list[static_cast<std::size_t>(k)]));
       }
       size += static_cast<std::size_t>(e - b) + 1;
+    };
+    if (a.has_polyhedra && a.faceoffsets[uc] >= 0) {
+      append_entry(a.faces, face_begin, a.faceoffsets[uc]);
+      face_begin = a.faceoffsets[uc];
+    } else {
+      append_entry(a.connectivity, uc == 0 ? 0 : a.offsets[uc - 1], a.offsets[uc]);
     }
     cells += '\n';
   }

@@ -236,26 +236,14 @@ class VtuReader {
     for (std::size_t i = 0; i < expected; ++i, p += t.size) {
       const std::uint64_t bits = read_uint(p, t.size);
       if (t.is_real) {
-        double d;
-        if (t.size == 4) {
-          const auto b32 = static_cast<std::uint32_t>(bits);
-          float f;
-          std::memcpy(&f, &b32, 4);
-          d = f;
-        } else {
-          std::memcpy(&d, &bits, 8);
-        }
+        const double d = detail::real_from_bits(bits, t.size);
         if constexpr (std::is_integral_v<T>) {
           if (!(d == std::floor(d) && std::fabs(d) < 9e15))
             fail(where + ": expected integers, found " + std::to_string(d));
         }
         out.push_back(static_cast<T>(d));
       } else {
-        long long v;
-        if (t.is_signed && t.size < 8 && ((bits >> (8 * t.size - 1)) & 1))
-          v = static_cast<long long>(bits | (~0ULL << (8 * t.size)));
-        else
-          v = static_cast<long long>(bits);
+        const long long v = detail::integer_from_bits(bits, t.size, t.is_signed);
         if (!t.is_signed && t.size == 8 && v < 0) fail(where + ": value out of range");
         out.push_back(static_cast<T>(v));
       }
