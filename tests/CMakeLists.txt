@@ -43,7 +43,7 @@ flapsim_cfd_test_module(cfd_io_text cfd/io/test_fluent.cpp cfd/io/test_plot3d.cp
 flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
   cfd/overset/test_hole_cutting.cpp cfd/overset/test_assembly.cpp)
 # CFD tier (issue 5): the incompressible flow solver against exact solutions.
-flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overset_flow.cpp
+flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overset_flow.cpp cfd/fvm/test_immersed_boundary.cpp
   cfd/fvm/test_flow_cases.cpp)
 # Linear solvers (own Krylov + ILU(0)/Jacobi, hypre BoomerAMG) against Eigen's sparse LU.
 flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp)

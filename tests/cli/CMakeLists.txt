@@ -219,6 +219,14 @@ flapsim_cli_test(cfd_diverging_run_stops_and_keeps_its_results 1 [[^flapsim: err
   -- ${FLAPSIM} cfd ${CFD}/cavity_re1000.yaml --out @TMP@/run "--set=blocks.cavity.generate.cells=[16, 16]"
      --set solver.relaxation.velocity=1 --set solver.relaxation.pressure=1 --set solver.convection=central
      --set fluid.kinematic_viscosity=1e-5)
+flapsim_cli_test(cfd_immersed_cylinder_reports_the_force_on_the_solid 0 [[converged in]]
+  --check [[grep -q '"immersed_faces"' @TMP@/run/summary.json && head -1 @TMP@/run/forces.csv | grep -q 'cylinder/outer_total_fx' && grep -q '"cylinder/outer": "immersed solid"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run "--set=blocks.background.generate.cells=[30, 30]"
+     --set blocks.cylinder.generate.n_around=32)
+flapsim_cli_test(cfd_immersed_block_takes_no_condition 1 [[blocks\.cylinder\.boundaries.*immersed \(a solid region\): it takes no boundary conditions]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run "--set=blocks.cylinder.boundaries={outer: {type: wall}}")
+flapsim_cli_test(cfd_immersed_block_has_no_transition_width 1 [[blocks\.cylinder\.transition_width.*immersed.*does not apply]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run --set blocks.cylinder.transition_width=0.01)
 flapsim_cli_test(plot_flow_run_draws_residuals_and_fields 0 [[^$]] --stdout [[flow\.png]]
   --pre "${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run -q --set=blocks.cavity.generate.cells=[12,12]"
   --check "test -s @TMP@/run/plots/residuals.png && test -s @TMP@/run/plots/flow.png"

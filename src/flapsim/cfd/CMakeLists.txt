@@ -30,6 +30,7 @@ add_library(flapsim_cfd
   io/cgns_io.cpp
   generate/box.cpp
   generate/o_grid.cpp
+  generate/disc.cpp
   generate/plate_wing.cpp
   generate/channel_cylinder.cpp
   generate/distorted_channel.cpp

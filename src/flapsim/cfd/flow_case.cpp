@@ -211,6 +211,17 @@ FlowCase load_flow_case(const std::string& file,
   BlockParseOptions opts;
   opts.background_may_move = single;
   opts.extra = [&](const Node& b, OversetBlockInput& in) {
+    if (in.spec.immersed) {
+      // A solid region carries no flow: its cells are all hidden, and the walls the flow sees
+      // are the faces of the hole it cuts (FlowSolver's immersed faces).
+      if (b.has("boundaries"))
+        b.fail("boundaries", fmt::format("block '{}' is immersed (a solid region): it takes no "
+                                         "boundary conditions; its surface is a no-slip wall that "
+                                         "moves with it", in.name));
+      conditions[in.name] = fvm::BoundaryConditions(in.mesh.patches().size(),
+                                                    {BcType::wall, {}, 0.0, "immersed solid"});
+      return;
+    }
     const Node bn = b.child("boundaries");
     fvm::BoundaryConditions bcs(in.mesh.patches().size());
     std::vector<bool> given(bcs.size(), false);

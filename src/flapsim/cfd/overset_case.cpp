@@ -9,6 +9,7 @@
 
 #include "flapsim/cfd/generate/box.hpp"
 #include "flapsim/cfd/generate/channel_cylinder.hpp"
+#include "flapsim/cfd/generate/disc.hpp"
 #include "flapsim/cfd/generate/distorted_channel.hpp"
 #include "flapsim/cfd/generate/o_grid.hpp"
 #include "flapsim/cfd/generate/plate_wing.hpp"
@@ -118,7 +119,7 @@ mesh::ElementBlock generate_block(const Node& g, const std::string& name) {
   const std::string type = g.choice_or(
       "type",
       {"box", "o-grid", "ellipse-o-grid", "plate-wing", "carved-box", "channel-cylinder",
-       "distorted-channel"},
+       "distorted-channel", "disc"},
       "box");
   mesh::ElementBlock b;
   if (type == "box" || type == "carved-box") {
@@ -154,6 +155,13 @@ mesh::ElementBlock generate_block(const Node& g, const std::string& name) {
     p.n_radial = g.integer_or("n_radial", p.n_radial, 2, 100000);
     p.growth = g.quantity_or("growth", kOne, p.growth, Bounds::positive());
     b = generate::o_grid(p);
+  } else if (type == "disc") {
+    generate::DiscParams p;
+    p.centre = vec(g.vector_or("centre", kLength, 2, {0.0, 0.0}));
+    p.radius = g.quantity_or("radius", kLength, p.radius, Bounds::positive());
+    p.n_around = g.integer_or("n_around", p.n_around, 8, 100000);
+    if (p.n_around % 4 != 0) g.fail("n_around", "must be a multiple of 4");
+    b = generate::disc(p);
   } else if (type == "ellipse-o-grid") {
     generate::EllipseOGridParams p;
     p.centre = vec(g.vector_or("centre", kLength, 2, {0.0, 0.0}));
@@ -279,8 +287,10 @@ std::vector<OversetBlockInput> load_overset_blocks(const Node& blocks, const fs:
       if (it == names.begin() + static_cast<std::ptrdiff_t>(i))
         b.fail("parent", fmt::format("'{}' is not a block listed before '{}'", parent, name));
       in.spec.parent = static_cast<int>(it - names.begin());
+      in.spec.immersed = b.boolean_or("immersed", false);
       in.spec.cut.outer_patch = b.string_or("outer_patch", "outer");
-      in.spec.cut.wall_patch = b.string_or("wall_patch", m.find_patch("wall") >= 0 ? "wall" : "");
+      in.spec.cut.wall_patch =
+          in.spec.immersed ? "" : b.string_or("wall_patch", m.find_patch("wall") >= 0 ? "wall" : "");
       auto require_faces = [&](const char* key, const std::string& patch) {
         const mesh::Index p = m.find_patch(patch);
         if (p < 0 || m.patches()[static_cast<std::size_t>(p)].size == 0) {
@@ -296,11 +306,21 @@ std::vector<OversetBlockInput> load_overset_blocks(const Node& blocks, const fs:
       };
       require_faces("outer_patch", in.spec.cut.outer_patch);
       if (!in.spec.cut.wall_patch.empty()) require_faces("wall_patch", in.spec.cut.wall_patch);
-      in.spec.cut.transition_width = b.quantity("transition_width", kLength, Bounds::non_negative());
+      if (in.spec.immersed) {
+        // A solid region cuts at its boundary and has no interface to interpolate across.
+        for (const char* key : {"transition_width", "fringe_layers", "wall_patch"})
+          if (b.has(key))
+            b.fail(key, fmt::format("block '{}' is immersed (a solid region): it cuts its parent at "
+                                    "its boundary, so '{}' does not apply", name, key));
+        if (b.has("deformation"))
+          b.fail("deformation", fmt::format("block '{}' is immersed: an immersed solid moves rigidly", name));
+      } else {
+        in.spec.cut.transition_width = b.quantity("transition_width", kLength, Bounds::non_negative());
+        in.spec.fringe_layers = b.integer_or("fringe_layers", 1, 1, 4);
+      }
       in.spec.cut.auxiliary_points = b.integer_or("auxiliary_points", -1, -1, 16);
       if (in.spec.cut.auxiliary_points == 1)
         b.fail("auxiliary_points", "-1 (automatic), 0 (centroids only) or 2..16 samples per face edge");
-      in.spec.fringe_layers = b.integer_or("fringe_layers", 1, 1, 4);
     }
     if (auto mo = b.optional_child("motion")) {
       if (i == 0 && !options.background_may_move) mo->fail("", "the background does not move");

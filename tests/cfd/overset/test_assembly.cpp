@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fixtures.hpp"
+#include "flapsim/cfd/generate/disc.hpp"
 #include "flapsim/core/error.hpp"
 
 using namespace flapsim::cfd;
@@ -219,4 +220,63 @@ TEST(Assembly, DeformedThenPlacedBlockGetsConsistentGeometry) {
   for (mesh::Index c = 0; c < fresh.n_cells(); ++c)
     ASSERT_LT((grid.mesh(1).cell_centroid(c) - fresh.cell_centroid(c)).norm(), 1e-12);
   expect_consistent(grid, grid.assemble({}), true);
+}
+
+namespace {
+
+// Ray casting against the solid's boundary edges (independent of the walk and the cut).
+bool inside_boundary(const mesh::Mesh& solid, const mesh::Vec3& x) {
+  const auto& patch = solid.patches()[static_cast<std::size_t>(solid.find_patch("outer"))];
+  bool in = false;
+  for (mesh::Index f = patch.start; f < patch.start + patch.size; ++f) {
+    const auto nodes = solid.face_nodes(f);
+    const mesh::Vec3& a = solid.points()[nodes[0]];
+    const mesh::Vec3& b = solid.points()[nodes[1]];
+    if ((a.y() > x.y()) != (b.y() > x.y()) &&
+        x.x() < a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+TEST(Assembly, ImmersedSolidHidesExactlyTheCellsWithTheirCentroidInsideAndMakesNoFringe) {
+  generate::DiscParams dp;
+  dp.centre = mesh::Vec3(0.03, -0.05, 0.0);
+  dp.radius = 0.37;
+  dp.n_around = 64;
+  const mesh::Mesh solid = mesh::Mesh::from_elements(generate::disc(dp));
+  overset::BlockSpec spec;
+  spec.parent = 0;
+  spec.immersed = true;
+  for (auto method : {overset::HoleCutMethod::search, overset::HoleCutMethod::distance}) {
+    std::vector<mesh::Mesh> meshes{fixtures::box_2d("background", 1.0, 60), solid};
+    meshes[1].set_name("disc");
+    overset::OversetGrid grid(std::move(meshes), {overset::BlockSpec{}, spec});
+    overset::AssemblyOptions options;
+    options.method = method;
+    for (int step = 0; step < 3; ++step) {
+      mesh::RigidPose pose;
+      pose.pivot = dp.centre;
+      pose.translation = mesh::Vec3(0.11 * step, 0.07 * step, 0.0);
+      pose.rotation = Eigen::AngleAxisd(0.3 * step, mesh::Vec3::UnitZ()).toRotationMatrix();
+      grid.set_pose(1, pose);
+      const auto a = grid.assemble(options);
+      SCOPED_TRACE(overset::hole_cut_method_name(method) + " step " + std::to_string(step));
+      const auto& bg = grid.mesh(0);
+      long expected = 0, wrong = 0;
+      for (mesh::Index c = 0; c < bg.n_cells(); ++c) {
+        const bool in = inside_boundary(grid.mesh(1), bg.cell_centroid(c));
+        expected += in;
+        wrong += in != (a.status[0][static_cast<std::size_t>(c)] == CellStatus::hidden);
+      }
+      EXPECT_GT(expected, 300);
+      EXPECT_EQ(wrong, 0);
+      EXPECT_EQ(a.counts[0].fringe, 0);
+      EXPECT_EQ(a.counts[0].hidden, expected);
+      EXPECT_EQ(a.counts[1].hidden, grid.mesh(1).n_cells());
+      EXPECT_EQ(a.stencils.size(), 0u);
+    }
+  }
 }

@@ -70,6 +70,8 @@ struct FlowSolver::Work {
   std::vector<double> iface_flux;   // F*_I, then F_I
   std::vector<double> iface_coef;   // (V/a)_c A / d.n
   std::vector<double> iface_velocity_flux;  // u_I . S of the last iterate (relaxation memory)
+  // Values at the immersed faces: velocity components, pressure, pressure correction.
+  std::vector<double> ib_component[3], ib_pressure, ib_pc;
   TimeCoefficients tc;
 };
 
@@ -208,6 +210,31 @@ void FlowSolver::set_overset(OversetCoupling coupling, FlowState& s) {
   Work& w = *work_;
   w.momentum = FvMatrix(m, &coupling_);
   w.pressure = FvMatrix(m, &coupling_);
+  // Immersed faces: an overset hole always has a fringe layer around it, so a hidden cell next
+  // to an active one belongs to an immersed solid.
+  immersed_.clear();
+  for (Index f = 0; f < m.n_internal_faces(); ++f) {
+    const Index o = m.face_owner(f), n = m.face_neighbour(f);
+    const bool ho = coupling_.hidden(o), hn = coupling_.hidden(n);
+    if (ho == hn || (ho ? !coupling_.active(n) : !coupling_.active(o))) continue;
+    ImmersedFace ib;
+    ib.face = f;
+    ib.cell = ho ? n : o;
+    ib.hidden = ho ? o : n;
+    ib.area_vector = ho ? Vec3(-m.face_area_vector(f)) : m.face_area_vector(f);
+    const Vec3 r = m.face_centroid(f) - m.cell_centroid(ib.cell);
+    // Along the normal; never below a tenth of the centroid distance (a sliver cut).
+    ib.distance = std::max(r.dot(ib.area_vector) / ib.area_vector.norm(), 0.1 * r.norm());
+    immersed_.push_back(ib);
+  }
+  immersed_velocity_.assign(immersed_.size(), Vec3::Zero());
+  for (int k = 0; k < 3; ++k) w.ib_component[k].assign(immersed_.size(), 0.0);
+  w.ib_pressure.assign(immersed_.size(), 0.0);
+  w.ib_pc.assign(immersed_.size(), 0.0);
+  for (std::size_t i = 0; i < immersed_.size(); ++i) {
+    s.velocity[immersed_[i].hidden] = Vec3::Zero();
+    s.flux[immersed_[i].face] = 0.0;
+  }
   // Interpolation faces (Eq. 4.21): faces of a fringe cell towards a hidden cell or on an
   // overset boundary; their values come from the cell's donors, weighted at the face centroid.
   w.iface_face.clear();
@@ -243,6 +270,50 @@ void FlowSolver::set_overset(OversetCoupling coupling, FlowState& s) {
   w.iface_flux.assign(w.iface_face.size(), 0.0);
   w.iface_velocity_flux.assign(w.iface_face.size(), 0.0);
   w.iface_coef.assign(w.iface_face.size(), 0.0);
+}
+
+void FlowSolver::set_immersed_velocity(std::vector<Vec3> velocity) {
+  if (velocity.size() != immersed_.size())
+    throw ConfigError(fmt::format("immersed boundary of '{}': {} velocities for {} immersed faces",
+                                  mesh_.name(), velocity.size(), immersed_.size()));
+  if (mesh_.dimension() == 2)
+    for (Vec3& v : velocity) v.z() = 0.0;
+  immersed_velocity_ = std::move(velocity);
+}
+
+void FlowSolver::update_immersed_values(FlowState& s, std::vector<double>& pressure) const {
+  const auto& grad_p = work_->grad_p;
+  pressure.resize(immersed_.size());
+  for (std::size_t i = 0; i < immersed_.size(); ++i) {
+    const ImmersedFace& ib = immersed_[i];
+    const Index c = ib.cell;
+    pressure[i] = s.pressure[c] + grad_p[c].dot(mesh_.face_centroid(ib.face) - mesh_.cell_centroid(c));
+    // The hidden cell shows the wall's values (output, and the limiter's bounds).
+    s.pressure[ib.hidden] = pressure[i];
+    s.velocity[ib.hidden] = immersed_velocity_[i];
+  }
+}
+
+PatchForces FlowSolver::immersed_forces(const FlowState& s, std::span<const std::size_t> faces,
+                                        const Vec3& point) const {
+  // As patch_forces(): p_f S_f plus the wall shear mu (u_P - u_w)_t / d_n A_f.
+  PatchForces out;
+  const auto grad_p = pressure_gradient(s);
+  for (std::size_t i : faces) {
+    const ImmersedFace& ib = immersed_.at(i);
+    const Vec3& xf = mesh_.face_centroid(ib.face);
+    const double area = ib.area_vector.norm();
+    const Vec3 n = ib.area_vector / area;
+    const double p = s.pressure[ib.cell] + grad_p[ib.cell].dot(xf - mesh_.cell_centroid(ib.cell));
+    const Vec3 fp = p * ib.area_vector;
+    Vec3 du = s.velocity[ib.cell] - immersed_velocity_[i];
+    du -= du.dot(n) * n;
+    const Vec3 fv = model_.fluid.viscosity * area / ib.distance * du;
+    out.pressure += fp;
+    out.viscous += fv;
+    out.moment += (xf - point).cross(fp + fv);
+  }
+  return out;
 }
 
 std::string FlowSolver::linear_solver_names() const {
@@ -288,16 +359,35 @@ FlowState FlowSolver::initial_state(const std::function<Vec3(const Vec3&)>& velo
 }
 
 void FlowSolver::gradient(std::span<const double> phi, std::span<const double> boundary,
-                          std::vector<Vec3>& grad, std::vector<Vec3>& previous) const {
+                          std::vector<Vec3>& grad, std::vector<Vec3>& previous,
+                          std::span<const double> immersed) const {
+  const mesh::Mesh& m = mesh_;
+  const FvGeometry& g = geometry_;
   if (model_.discretisation.gradient == GradientScheme::least_squares) {
-    least_squares_gradient(mesh_, geometry_, phi, boundary, grad);
+    least_squares_gradient(m, g, phi, boundary, grad);
+    // The hidden neighbour's value is replaced by the ghost value whose linear profile from
+    // the cell meets the face value at the face (the gradient is linear in the data).
+    for (std::size_t i = 0; i < immersed.size(); ++i) {
+      const ImmersedFace& ib = immersed_[i];
+      const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
+      const double dn = d.dot(ib.area_vector) / ib.area_vector.norm();
+      const double ghost = phi[ib.cell] + (immersed[i] - phi[ib.cell]) * dn / ib.distance;
+      grad[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((ghost - phi[ib.hidden]) / d.squaredNorm()));
+    }
     return;
   }
   // The high-order face values of the Gauss gradient use the previous iteration's gradient
   // (Eq. 4.17 "grad^old"); `previous` holds it on entry.
+  const bool high_order = model_.coupling.high_order_face_interpolation;
   previous.swap(grad);
-  gauss_gradient(mesh_, geometry_, phi, boundary, previous,
-                 model_.coupling.high_order_face_interpolation, grad);
+  gauss_gradient(m, g, phi, boundary, previous, high_order, grad);
+  // Immersed faces: the face value in place of the interpolation with the hidden cell.
+  for (std::size_t i = 0; i < immersed.size(); ++i) {
+    const ImmersedFace& ib = immersed_[i];
+    const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
+    const double interpolated = face_value(g, ib.face, phi[o], phi[n], previous[o], previous[n], high_order);
+    grad[ib.cell] += (immersed[i] - interpolated) / m.cell_volume(ib.cell) * ib.area_vector;
+  }
 }
 
 void FlowSolver::update_boundary_values(FlowState& s, double t, bool pressure_only) const {
@@ -367,13 +457,15 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
 
   // Boundary values and gradients of the current iterate.
   update_boundary_values(s, t, false);
+  update_immersed_values(s, w.ib_pressure);
   for (int k = 0; k < dim; ++k) {
     for (Index c = 0; c < nc; ++c) w.component[k][c] = s.velocity[c][k];
     for (Index f = ni; f < nf; ++f) w.boundary_component[k][f - ni] = s.boundary_velocity[f - ni][k];
-    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch);
+    for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_component[k][i] = immersed_velocity_[i][k];
+    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k]);
     interpolate_fringe(w.grad_u[k]);
   }
-  gradient(s.pressure, s.boundary_pressure, w.grad_p, w.scratch);
+  gradient(s.pressure, s.boundary_pressure, w.grad_p, w.scratch, w.ib_pressure);
   interpolate_fringe(w.grad_p);
   update_boundary_values(s, t, true);  // the pressure extrapolation with the new gradient
 
@@ -461,6 +553,18 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
         w.rhs[k][p] += r;
       }
     }
+  }
+  // Immersed faces: no-slip walls at the solid's velocity, as the wall patches above (the
+  // mass flux is the solid's, relative to the grid).
+  for (std::size_t i = 0; i < immersed_.size(); ++i) {
+    const ImmersedFace& ib = immersed_[i];
+    const Index p = ib.cell;
+    const double sign = m.face_owner(ib.face) == p ? 1.0 : -1.0;
+    const Vec3& uw = immersed_velocity_[i];
+    const double mdot = rho * (uw.dot(ib.area_vector) - sign * w.grid_flux[ib.face]);
+    const double d = mu * ib.area_vector.norm() / ib.distance;
+    am.diagonal(p) += d;
+    for (int k = 0; k < dim; ++k) w.rhs[k][p] += (d - mdot) * uw[k];
   }
   for (Index c = 0; c < nc; ++c) {
     const double v = m.cell_volume(c);
@@ -603,6 +707,10 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
       }
     }
   }
+
+  // Immersed faces carry the solid's volume flux (owner orientation), left out of the correction.
+  for (std::size_t i = 0; i < immersed_.size(); ++i)
+    s.flux[immersed_[i].face] = immersed_velocity_[i].dot(m.face_area_vector(immersed_[i].face));
 
   // Step 3, Eq. (4.10): pressure correction from the continuity imbalance of the face fluxes.
   std::fill(w.divergence.begin(), w.divergence.end(), 0.0);
@@ -749,6 +857,16 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
       least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
     else
       gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
+    // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
+    for (const ImmersedFace& ib : immersed_) {
+      const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
+      if (disc.gradient == GradientScheme::least_squares) {
+        const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
+        w.grad_pc[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((pc[ib.cell] - pc[ib.hidden]) / d.squaredNorm()));
+      } else {
+        w.grad_pc[ib.cell] += (pc[ib.cell] - 0.5 * (pc[o] + pc[n])) / m.cell_volume(ib.cell) * ib.area_vector;
+      }
+    }
   }
   for (Index c = 0; c < nc; ++c) {
     if (!coupling_.empty() && !coupling_.active(c)) continue;
@@ -780,6 +898,15 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     w.divergence[m.face_owner(f)] += q;
     w.divergence[m.face_neighbour(f)] -= q;
   }
+  for (std::size_t i = 0; i < immersed_.size(); ++i) {
+    // The wall's velocity at the face, not the interpolation with the hidden cell.
+    const Index f = immersed_[i].face;
+    const double lam = g.lambda[f];
+    const double q = ((1.0 - lam) * s.velocity[m.face_owner(f)] + lam * s.velocity[m.face_neighbour(f)])
+                         .dot(m.face_area_vector(f));
+    const double sign = m.face_owner(f) == immersed_[i].cell ? 1.0 : -1.0;
+    w.divergence[immersed_[i].cell] += sign * (immersed_velocity_[i].dot(m.face_area_vector(f)) - q);
+  }
   for (Index f = ni; f < nf; ++f)
     w.divergence[m.face_owner(f)] += s.boundary_velocity[f - ni].dot(m.face_area_vector(f));
   for (Index c = 0; c < nc; ++c) {
@@ -804,10 +931,12 @@ void FlowSolver::finish_step(FlowState& s) {
   const int dim = m.dimension();
   const bool high_order = model_.coupling.high_order_face_interpolation;
   update_boundary_values(s, s.time, false);
+  update_immersed_values(s, w.ib_pressure);
   for (int k = 0; k < dim; ++k) {
     for (Index c = 0; c < m.n_cells(); ++c) w.component[k][c] = s.velocity[c][k];
     for (Index f = ni; f < m.n_faces(); ++f) w.boundary_component[k][f - ni] = s.boundary_velocity[f - ni][k];
-    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch);
+    for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_component[k][i] = immersed_velocity_[i][k];
+    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k]);
   }
   s.face_correction.assign(static_cast<std::size_t>(m.n_faces()), 0.0);
   for (Index f = 0; f < ni; ++f) {
@@ -937,27 +1066,25 @@ IterationReport FlowSolver::solve_steady(FlowState& s,
 }
 
 std::vector<Vec3> FlowSolver::pressure_gradient(const FlowState& s) const {
-  std::vector<Vec3> grad, prev(s.pressure.size(), Vec3::Zero());
-  if (model_.discretisation.gradient == GradientScheme::least_squares)
-    least_squares_gradient(mesh_, geometry_, s.pressure, s.boundary_pressure, grad);
-  else
-    gauss_gradient(mesh_, geometry_, s.pressure, s.boundary_pressure, prev,
-                   model_.coupling.high_order_face_interpolation, grad);
+  // The hidden cells behind immersed faces hold the wall pressure (update_immersed_values).
+  std::vector<double> ib(immersed_.size());
+  for (std::size_t i = 0; i < ib.size(); ++i) ib[i] = s.pressure[immersed_[i].hidden];
+  std::vector<Vec3> grad(s.pressure.size(), Vec3::Zero()), prev;
+  gradient(s.pressure, s.boundary_pressure, grad, prev, ib);
   return grad;
 }
 
 std::vector<Mat3> FlowSolver::velocity_gradient(const FlowState& s) const {
   const Index nc = mesh_.n_cells();
   std::vector<Mat3> out(static_cast<std::size_t>(nc), Mat3::Zero());
-  std::vector<double> phi(static_cast<std::size_t>(nc)), bnd(s.boundary_velocity.size());
-  std::vector<Vec3> grad, prev(static_cast<std::size_t>(nc), Vec3::Zero());
+  std::vector<double> phi(static_cast<std::size_t>(nc)), bnd(s.boundary_velocity.size()), ib(immersed_.size());
+  std::vector<Vec3> grad, prev;
   for (int k = 0; k < mesh_.dimension(); ++k) {
     for (Index c = 0; c < nc; ++c) phi[c] = s.velocity[c][k];
     for (std::size_t b = 0; b < bnd.size(); ++b) bnd[b] = s.boundary_velocity[b][k];
-    if (model_.discretisation.gradient == GradientScheme::least_squares)
-      least_squares_gradient(mesh_, geometry_, phi, bnd, grad);
-    else
-      gauss_gradient(mesh_, geometry_, phi, bnd, prev, false, grad);
+    for (std::size_t i = 0; i < ib.size(); ++i) ib[i] = immersed_velocity_[i][k];
+    grad.assign(static_cast<std::size_t>(nc), Vec3::Zero());
+    gradient(phi, bnd, grad, prev, ib);
     for (Index c = 0; c < nc; ++c) out[c].row(k) = grad[c].transpose();
   }
   return out;

@@ -6,11 +6,13 @@
 /// face swept volumes (4.5).
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "flapsim/cfd/fvm/flow_model.hpp"
 #include "flapsim/cfd/fvm/flow_state.hpp"
+#include "flapsim/cfd/fvm/forces.hpp"
 #include "flapsim/cfd/fvm/fv_geometry.hpp"
 #include "flapsim/cfd/fvm/fv_matrix.hpp"
 #include "flapsim/cfd/fvm/overset_coupling.hpp"
@@ -42,6 +44,17 @@ struct GridMotion {
 /// Moves the mesh to `new_points` (MeshError, mesh unchanged, if a cell would invert) and
 /// returns the step's grid motion: swept volumes (Eq. 4.5) and face-centroid velocities over dt.
 GridMotion move_mesh(mesh::Mesh& mesh, std::vector<Vec3> new_points, double dt);
+
+/// A face between a hidden cell of an immersed solid and an active cell (overset::BlockSpec::
+/// immersed): a no-slip wall of the flow at the face, moving with the solid (a staircase
+/// immersed boundary, spec/cfd.md unified framework (c), Fig. 4.19 d).
+struct ImmersedFace {
+  mesh::Index face = -1;
+  mesh::Index cell = -1;    ///< the active (fluid) cell
+  mesh::Index hidden = -1;  ///< the hidden (solid) cell
+  Vec3 area_vector = Vec3::Zero();  ///< out of the fluid cell, into the solid
+  double distance = 0.0;    ///< fluid cell centroid to the face, along the face normal
+};
 
 /// The flow solver of one block. Holds a reference to the mesh: a moving block's owner moves the
 /// mesh, then calls advance() with the step's GridMotion.
@@ -82,6 +95,17 @@ class FlowSolver {
   void set_overset(OversetCoupling coupling, FlowState& state);
   const OversetCoupling& overset() const { return coupling_; }
 
+  /// The immersed faces of the current coupling (found by set_overset: faces between a hidden
+  /// and an active cell, which only an immersed solid makes).
+  const std::vector<ImmersedFace>& immersed_faces() const { return immersed_; }
+  /// The solids' velocity at each immersed face (zero after set_overset; a moving solid's owner
+  /// sets it every step). Throws ConfigError for a size that does not match immersed_faces().
+  void set_immersed_velocity(std::vector<Vec3> velocity);
+  /// Force of the fluid on the solid behind the listed immersed faces (indices into
+  /// immersed_faces()) and its moment about `point`, as patch_forces() does for a wall patch.
+  PatchForces immersed_forces(const FlowState& state, std::span<const std::size_t> faces,
+                              const Vec3& point) const;
+
   /// Pressure gradient of the current state (Gauss or least squares, as the model says).
   std::vector<Vec3> pressure_gradient(const FlowState& state) const;
   /// Velocity gradient (row k: grad u_k) per cell.
@@ -95,8 +119,14 @@ class FlowSolver {
   IterationReport outer_iteration(FlowState& state, double dt, bool transient);
   void update_boundary_values(FlowState& state, double t, bool pressure_only) const;
   void finish_step(FlowState& state);
+  /// Cell gradient (Gauss or least squares); `immersed` (empty, or one value per immersed face)
+  /// replaces the hidden cell's value at the immersed faces by the face value.
   void gradient(std::span<const double> phi, std::span<const double> boundary,
-                std::vector<Vec3>& grad, std::vector<Vec3>& previous) const;
+                std::vector<Vec3>& grad, std::vector<Vec3>& previous,
+                std::span<const double> immersed = {}) const;
+  /// Pressure at the immersed faces (zero normal gradient, extrapolated like a wall's), also
+  /// given to the hidden cells behind them.
+  void update_immersed_values(FlowState& state, std::vector<double>& pressure) const;
 
   /// Fringe values from their donors (cell values or gradients).
   template <class T>
@@ -109,6 +139,8 @@ class FlowSolver {
   FvGeometry geometry_;
   bool has_fixed_pressure_ = false;
   bool has_overset_patch_ = false;
+  std::vector<ImmersedFace> immersed_;
+  std::vector<Vec3> immersed_velocity_;
   void require_coupling() const;
   std::unique_ptr<Work> work_;
 };

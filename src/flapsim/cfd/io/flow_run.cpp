@@ -119,15 +119,62 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
 
   fvm::FlowSolver solver(m, model);
   fvm::FlowState state = solver.initial_state(c.initial_velocity, c.initial_pressure, c.start_time);
+  // Immersed solids: which solid each immersed face belongs to (the one whose bounding box holds
+  // the hidden cell's centroid; the nearest solid cell where boxes overlap), and its velocity
+  // there from the rigid placements at the step's two times.
+  std::vector<int> immersed_blocks;
+  for (std::size_t b = 0; b < n_blocks; ++b)
+    if (c.blocks[b].spec.immersed) immersed_blocks.push_back(static_cast<int>(b));
+  std::vector<int> immersed_owner;
+  auto update_immersed = [&](double t_old, double t_new) {
+    const auto& faces = solver.immersed_faces();
+    immersed_owner.assign(faces.size(), -1);
+    if (immersed_blocks.empty()) return;
+    std::vector<std::pair<Vec3, Vec3>> boxes;
+    for (int b : immersed_blocks) {
+      Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+      for (const Vec3& x : bl.meshes[static_cast<std::size_t>(b)].points()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+      const Vec3 pad = Vec3::Constant(1e-9 * (hi - lo).norm());
+      boxes.emplace_back(lo - pad, hi + pad);
+    }
+    std::vector<Vec3> velocity(faces.size(), Vec3::Zero());
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const Vec3& x = m.cell_centroid(faces[i].hidden);
+      int owner = -1, inside = 0;
+      for (std::size_t k = 0; k < boxes.size(); ++k)
+        if ((x.array() >= boxes[k].first.array()).all() && (x.array() <= boxes[k].second.array()).all()) {
+          owner = immersed_blocks[k];
+          ++inside;
+        }
+      if (inside != 1) {
+        double best = INFINITY;
+        for (int b : immersed_blocks) {
+          const Index off = bl.join.cell_offsets[static_cast<std::size_t>(b)];
+          for (Index cell = 0; cell < bl.meshes[static_cast<std::size_t>(b)].n_cells(); ++cell) {
+            const double d = (m.cell_centroid(off + cell) - x).squaredNorm();
+            if (d < best) best = d, owner = b;
+          }
+        }
+      }
+      immersed_owner[i] = owner;
+      const auto& motion = c.blocks[static_cast<std::size_t>(owner)].motion;
+      if (!motion.is_static() && t_new > t_old) {
+        const Vec3& xf = m.face_centroid(faces[i].face);
+        velocity[i] = (xf - motion.pose(t_old).apply(motion.pose(t_new).inverse(xf))) / (t_new - t_old);
+      }
+    }
+    solver.set_immersed_velocity(std::move(velocity));
+  };
   double assembly_seconds = 0.0;
-  auto assemble = [&]() {
+  auto assemble = [&](double t_old, double t_new) {
     if (!overset_run) return;
     const auto t0 = Clock::now();
     bl.grid->assemble(c.assembly, bl.assembly);
     solver.set_overset(fvm::make_overset_coupling(bl.assembly, bl.join.cell_offsets), state);
+    update_immersed(t_old, t_new);
     assembly_seconds = seconds_since(t0);
   };
-  assemble();
+  assemble(c.start_time, c.start_time);
 
   nlohmann::json summary;
   summary["case"] = c.file;
@@ -151,6 +198,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     block_list.push_back({{"name", c.blocks[b].name}, {"cells", bl.meshes[b].n_cells()},
                           {"source", c.blocks[b].source}});
   summary["blocks"] = block_list;
+  if (!immersed_blocks.empty()) summary["immersed_faces"] = solver.immersed_faces().size();
 
   std::vector<PvdWriter> pvd;
   for (const auto& b : c.blocks) pvd.emplace_back(dir / fmt::format("{}.pvd", b.name));
@@ -161,12 +209,16 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
                "motion_assembly_time[s],flow_time[s]\n";
   auto forces = open_csv(dir / "forces.csv");
   std::vector<Index> force_patches;
+  std::vector<int> force_solid;  // per force patch: the immersed block it belongs to, or -1
   const bool coefficients = c.forces.reference_velocity > 0.0;
   forces << "time[s]";
   const char* unit_f = m.dimension() == 2 ? "N/m" : "N";
   const char* unit_m = m.dimension() == 2 ? "N" : "N*m";
   for (const auto& name : c.forces.patches) {
     force_patches.push_back(m.find_patch(name));
+    force_solid.push_back(-1);
+    for (int b : immersed_blocks)
+      if (name.rfind(c.blocks[static_cast<std::size_t>(b)].name + "/", 0) == 0) force_solid.back() = b;
     for (const char* part : {"pressure", "viscous", "total"})
       for (const char* ax : {"x", "y", "z"}) forces << fmt::format(",{}_{}_f{}[{}]", name, part, ax, unit_f);
     for (const char* ax : {"x", "y", "z"}) forces << fmt::format(",{}_m{}[{}]", name, ax, unit_m);
@@ -180,8 +232,17 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
   auto record_forces = [&]() {
     forces << state.time;
     for (std::size_t k = 0; k < force_patches.size(); ++k) {
-      const fvm::PatchForces pf = fvm::patch_forces(m, solver.geometry(), c.model.fluid, state,
-                                                    force_patches[k], c.forces.moment_point);
+      fvm::PatchForces pf;
+      if (force_solid[k] >= 0) {
+        // An immersed solid: the force through the faces of the hole it cuts.
+        std::vector<std::size_t> faces;
+        for (std::size_t i = 0; i < immersed_owner.size(); ++i)
+          if (immersed_owner[i] == force_solid[k]) faces.push_back(i);
+        pf = solver.immersed_forces(state, faces, c.forces.moment_point);
+      } else {
+        pf = fvm::patch_forces(m, solver.geometry(), c.model.fluid, state, force_patches[k],
+                               c.forces.moment_point);
+      }
       for (const Vec3& v : {pf.pressure, pf.viscous, pf.total()}) forces << "," << v.x() << "," << v.y() << "," << v.z();
       forces << "," << pf.moment.x() << "," << pf.moment.y() << "," << pf.moment.z();
       nlohmann::json j;
@@ -325,7 +386,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
           const auto t0 = Clock::now();
           motion = fvm::move_mesh(m, place_blocks(c, bl, t_new), c.time_step);
           const double move_seconds = seconds_since(t0);
-          assemble();
+          assemble(t_new - c.time_step, t_new);
           assembly_seconds += move_seconds;
         }
         const auto t1 = Clock::now();

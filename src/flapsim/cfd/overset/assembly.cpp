@@ -62,6 +62,11 @@ OversetGrid::OversetGrid(std::vector<Mesh> meshes, std::vector<BlockSpec> specs)
       throw ConfigError(fmt::format("block '{}': fringe_layers = {} (1..4)",
                                     meshes_[static_cast<std::size_t>(b)].name(), s.fringe_layers));
     if (b > 127) throw ConfigError("overset grid: at most 128 blocks");
+    if (b > 0 && specs_[static_cast<std::size_t>(s.parent)].immersed)
+      throw ConfigError(fmt::format("block '{}': its parent '{}' is an immersed solid, which "
+                                    "carries no flow to lie in",
+                                    meshes_[static_cast<std::size_t>(b)].name(),
+                                    meshes_[static_cast<std::size_t>(s.parent)].name()));
     if (meshes_[static_cast<std::size_t>(b)].n_cells() == 0)
       throw MeshError(fmt::format("overset grid: block {} ('{}') has no cells", b,
                                   meshes_[static_cast<std::size_t>(b)].name()));
@@ -161,8 +166,28 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
   auto t0 = Clock::now();
   for (int b = 1; b < nb; ++b) {
     const int p = spec(b).parent;
+    CutSpec cut = spec(b).cut;
+    if (spec(b).immersed) {
+      cut.transition_width = 0.0;
+      cut.wall_patch.clear();
+    }
     CutResult r = cut_hole(options.method, mesh(p), locators_[static_cast<std::size_t>(p)], mesh(b),
-                           spec(b).cut, previous_point_hosts_[static_cast<std::size_t>(b)]);
+                           cut, previous_point_hosts_[static_cast<std::size_t>(b)]);
+    if (spec(b).immersed) {
+      // The cut at d0 = 0 hides the cells inside the boundary's host layer; of the layer itself
+      // (the hosts of the boundary points), those whose centroid lies in the solid are hidden
+      // too: the hole is then every parent cell with its centroid in the solid.
+      std::vector<Index> layer = r.point_hosts;
+      std::sort(layer.begin(), layer.end());
+      layer.erase(std::unique(layer.begin(), layer.end()), layer.end());
+      const Index start = mesh(b).n_cells() > 0 ? 0 : -1;
+      for (Index c : layer)
+        if (locators_[static_cast<std::size_t>(b)].locate(mesh(p).cell_centroid(c), start) >= 0)
+          r.hidden.push_back(c);
+      std::sort(r.hidden.begin(), r.hidden.end());
+      auto& own = a.status[static_cast<std::size_t>(b)];
+      std::fill(own.begin(), own.end(), CellStatus::hidden);
+    }
     auto& st = a.status[static_cast<std::size_t>(p)];
     for (Index c : r.hidden) {
       if (st[static_cast<std::size_t>(c)] == CellStatus::hidden)
@@ -202,6 +227,7 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
     }
   };
   for (int b = 1; b < nb; ++b) {
+    if (spec(b).immersed) continue;  // the hole's edge is a wall, not an interface
     const int p = spec(b).parent;
     const Mesh& m = mesh(p);
     std::vector<Index> layer;
@@ -211,6 +237,7 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
     grow(p, std::move(layer), spec(b).fringe_layers, b);
   }
   for (int b = 1; b < nb; ++b) {
+    if (spec(b).immersed) continue;
     const Mesh& m = mesh(b);
     const Patch& outer = m.patches()[static_cast<std::size_t>(m.find_patch(spec(b).cut.outer_patch))];
     std::vector<Index> layer;
@@ -318,6 +345,8 @@ void OversetGrid::assemble(const AssemblyOptions& options, Assembly& a) {
   for (int b = 1; b < nb; ++b)
     a.counts[static_cast<std::size_t>(spec(b).parent)].hidden +=
         static_cast<Index>(cuts[static_cast<std::size_t>(b)].hidden.size());
+  for (int b = 1; b < nb; ++b)
+    if (spec(b).immersed) a.counts[static_cast<std::size_t>(b)].hidden += mesh(b).n_cells();
   for (int b = 0; b < nb; ++b) {
     auto& n = a.counts[static_cast<std::size_t>(b)];
     n.fringe = static_cast<Index>(fringe[static_cast<std::size_t>(b)].size());

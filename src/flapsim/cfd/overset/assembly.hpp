@@ -26,6 +26,11 @@ struct BlockSpec {
   int parent = -1;        ///< block it lies in and cuts (-1: the background, block 0 only)
   CutSpec cut;            ///< outer/wall patches and transition width d0
   int fringe_layers = 1;  ///< interpolation layers on each side of an interface
+  /// A discretised solid region (spec/cfd.md, unified framework (c); Fig. 4.19 d): it hides
+  /// the parent cells whose centroids it contains, makes no fringe layers and carries no flow
+  /// (all its own cells are hidden). The flow solver treats the faces between the hole and the
+  /// parent's active cells as walls (an immersed boundary). Needs no transition width.
+  bool immersed = false;
 };
 
 struct AssemblyOptions {
