@@ -51,7 +51,10 @@ void CavityStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int outer = static_cast<int>(state.range(1));
   const Mesh m = cavity_mesh(n);
-  FlowSolver solver(m, cavity_model(m, outer));
+  FlowModel model = cavity_model(m, outer);
+  // Third argument: pressure solves per BoomerAMG hierarchy (1: rebuilt for every solve).
+  model.coupling.pressure_solver.setup_reuse = static_cast<int>(state.range(2));
+  FlowSolver solver(m, model);
   FlowState s = solver.initial_state(Vec3::Zero(), 0.0);
   const double dt = 0.5 * (0.1 / n) / 1.0;  // Courant 0.5 at the lid speed
   for (int k = 0; k < 20; ++k) solver.advance(s, dt);  // past the start-up
@@ -62,7 +65,8 @@ void CavityStep(benchmark::State& state) {
   state.counters["bytes_per_cell"] =
       static_cast<double>(solver.memory_bytes() + m.memory_bytes()) / m.n_cells();
 }
-BENCHMARK(CavityStep)->Args({128, 2})->Args({128, 3})->Args({256, 2})->Args({256, 3})
+BENCHMARK(CavityStep)->Args({128, 2, 1})->Args({128, 3, 1})->Args({256, 2, 1})->Args({256, 3, 1})
+    ->Args({128, 2, 2})->Args({128, 3, 3})->Args({256, 2, 2})->Args({256, 3, 3})
     ->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // One step of the moving cylinder on overset grids: move the block, assemble, advance.

@@ -89,6 +89,12 @@ linear::LinearSolverSettings parse_linear(const Node& n, linear::LinearSolverSet
   s.relative_tolerance = n.quantity_or("tolerance", kOne, s.relative_tolerance, Bounds::positive());
   s.max_iterations = n.integer_or("max_iterations", s.max_iterations, 1, 100000);
   s.restart = n.integer_or("restart", s.restart, 2, 1000);
+  // The default reuse holds for the default pressure solver; another method starts from 1.
+  const bool reusable = s.preconditioner == linear::Preconditioner::amg && s.method != linear::Method::amg;
+  if (!reusable) s.setup_reuse = 1;
+  s.setup_reuse = n.integer_or("setup_reuse", s.setup_reuse, 1, 1000);
+  if (s.setup_reuse > 1 && !reusable)
+    n.fail("setup_reuse", "applies to bicgstab and gmres with the amg preconditioner only");
   n.finish();
   return s;
 }

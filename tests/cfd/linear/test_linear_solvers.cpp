@@ -465,6 +465,37 @@ TEST(LinearSolverConfig, NonexistentCombinationsAndBadSettingsThrowConfigError) 
   s.method = Method::gmres;
   s.restart = 0;
   EXPECT_THROW(make_linear_solver(s), flapsim::ConfigError);
+  s = settings_of(Method::bicgstab, Preconditioner::amg);
+  s.setup_reuse = 0;
+  EXPECT_THROW(make_linear_solver(s), flapsim::ConfigError);
+  s = settings_of(Method::amg, Preconditioner::none);  // reuse is for the Krylov methods
+  s.setup_reuse = 2;
+  EXPECT_THROW(make_linear_solver(s), flapsim::ConfigError);
+  s = settings_of(Method::bicgstab, Preconditioner::ilu0);
+  s.setup_reuse = 2;
+  EXPECT_THROW(make_linear_solver(s), flapsim::ConfigError);
+}
+
+TEST(HypreSolver, AReusedAmgHierarchyStillSolvesChangedMatricesToTolerance) {
+  // Outer iterations change the pressure matrix a little between solves: the Krylov method
+  // works on each new matrix, preconditioned by the hierarchy of the first one.
+  for (Method method : {Method::bicgstab, Method::gmres}) {
+    LinearSolverSettings s = settings_of(method, Preconditioner::amg);
+    s.relative_tolerance = 1e-8;
+    s.setup_reuse = 4;
+    auto solver = make_linear_solver(s);
+    CsrMatrix a = finite_volume_matrix(40, 40, 1, Walls::outlet, 0.3, 0.1);
+    const Vector b = random_vector(a.rows(), 11);
+    for (int solve = 0; solve < 6; ++solve) {
+      SCOPED_TRACE(fmt::format("{} solve {}", solver->name(), solve));
+      // Scale the diagonal as a relaxed momentum coefficient change would (V / a_P).
+      for (int i = 0; i < a.rows(); ++i) a.coeffRef(i, i) *= 1.0 + 0.05 * solve;
+      Vector x = Vector::Zero(a.rows());
+      const SolveStats st = solver->solve(a, b, x);
+      EXPECT_TRUE(st.converged);
+      EXPECT_LE((b - a * x).norm(), 1.0001e-8 * b.norm());
+    }
+  }
 }
 
 TEST(LinearSolverConfig, NamesSayMethodAndPreconditioner) {

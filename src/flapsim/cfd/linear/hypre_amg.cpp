@@ -92,6 +92,7 @@ struct HypreSolver::Impl {
   std::vector<HYPRE_BigInt> rows;  // 0 .. n-1: the row numbers SetValues/GetValues want
   std::vector<HYPRE_Int> row_sizes, zeros;
   Vector r, x0;
+  int solves_on_setup = 0;  // solves since the last hierarchy was built (0: none built yet)
 
   ~Impl() {
     if (hypre_usable()) release();
@@ -109,6 +110,7 @@ struct HypreSolver::Impl {
     if (rhs != nullptr) HYPRE_IJVectorDestroy(rhs);
     if (matrix != nullptr) HYPRE_IJMatrixDestroy(matrix);
     krylov = amg = nullptr;
+    solves_on_setup = 0;
     solution = rhs = nullptr;
     matrix = nullptr;
     row_start.clear();
@@ -248,11 +250,17 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
   // residual below decides.
   HYPRE_Int iterations = 0;
   const HYPRE_Int max_iterations = std::max(settings_.max_iterations, 0);
+  // A new hierarchy for the first solve on a pattern and after every setup_reuse solves; the
+  // Krylov objects keep pointers to the matrix object, whose values upload() replaced. (A
+  // stand-alone BoomerAMGSolve on a re-uploaded matrix without a new setup returned x0
+  // unchanged in the tests, so reuse is for the Krylov methods only.)
+  const bool setup = m.solves_on_setup == 0 || m.solves_on_setup >= std::max(settings_.setup_reuse, 1);
+  m.solves_on_setup = setup ? 1 : m.solves_on_setup + 1;
   if (settings_.method == Method::amg) {
     // BoomerAMG stops on ||r|| / ||b|| < tol (b != 0 here): tol = target / ||b||.
     HYPRE_BoomerAMGSetTol(m.amg, start.target / b.norm());
     HYPRE_BoomerAMGSetMaxIter(m.amg, max_iterations);
-    HYPRE_BoomerAMGSetup(m.amg, parcsr, par_b, par_x);
+    HYPRE_BoomerAMGSetup(m.amg, parcsr, par_b, par_x);  // setup_reuse is refused for AMG alone
     HYPRE_BoomerAMGSolve(m.amg, parcsr, par_b, par_x);
     HYPRE_BoomerAMGGetNumIterations(m.amg, &iterations);
   } else if (settings_.method == Method::gmres) {
@@ -260,14 +268,14 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
     HYPRE_ParCSRGMRESSetTol(m.krylov, 0.0);
     HYPRE_ParCSRGMRESSetAbsoluteTol(m.krylov, start.target);
     HYPRE_ParCSRGMRESSetMaxIter(m.krylov, max_iterations);
-    HYPRE_ParCSRGMRESSetup(m.krylov, parcsr, par_b, par_x);
+    if (setup) HYPRE_ParCSRGMRESSetup(m.krylov, parcsr, par_b, par_x);
     HYPRE_ParCSRGMRESSolve(m.krylov, parcsr, par_b, par_x);
     HYPRE_ParCSRGMRESGetNumIterations(m.krylov, &iterations);
   } else {
     HYPRE_ParCSRBiCGSTABSetTol(m.krylov, 0.0);
     HYPRE_ParCSRBiCGSTABSetAbsoluteTol(m.krylov, start.target);
     HYPRE_ParCSRBiCGSTABSetMaxIter(m.krylov, max_iterations);
-    HYPRE_ParCSRBiCGSTABSetup(m.krylov, parcsr, par_b, par_x);
+    if (setup) HYPRE_ParCSRBiCGSTABSetup(m.krylov, parcsr, par_b, par_x);
     HYPRE_ParCSRBiCGSTABSolve(m.krylov, parcsr, par_b, par_x);
     HYPRE_ParCSRBiCGSTABGetNumIterations(m.krylov, &iterations);
   }

@@ -20,6 +20,12 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
   if (settings.max_iterations < 0)
     throw ConfigError(
         fmt::format("linear solver: max_iterations {} is negative", settings.max_iterations));
+  if (settings.setup_reuse < 1)
+    throw ConfigError(fmt::format("linear solver: setup_reuse {} (at least 1)", settings.setup_reuse));
+  if (settings.setup_reuse > 1 && settings.preconditioner != Preconditioner::amg)
+    throw ConfigError(fmt::format("linear solver: setup_reuse {} needs bicgstab or gmres with the amg "
+                                  "preconditioner (method {}, preconditioner {})", settings.setup_reuse,
+                                  to_string(settings.method), to_string(settings.preconditioner)));
   if (settings.method == Method::amg || settings.preconditioner == Preconditioner::amg)
     return std::make_unique<HypreSolver>(settings);
   return std::make_unique<KrylovSolver>(settings);

@@ -31,6 +31,12 @@ struct LinearSolverSettings {
   double absolute_tolerance = 1e-15;
   int max_iterations = 500;
   int restart = 30;  ///< GMRES restart length
+  /// hypre: solves that share one BoomerAMG hierarchy (1: a new one for every solve). Above 1,
+  /// later solves on the same pattern keep the hierarchy built for the first one: the outer
+  /// iterations of a time step change the pressure matrix little, and the setup is the larger
+  /// part of a preconditioned solve. The Krylov method always uses the current matrix. Only for
+  /// bicgstab/gmres with the amg preconditioner.
+  int setup_reuse = 1;
 };
 
 /// What one solve did.
