@@ -196,7 +196,7 @@ flapsim_cli_test(mesh_assemble_inverting_deformation_fails 1 [[^flapsim: error: 
 
 # --- flapsim cfd (issue 5) ----------------------------------------------------------------------
 flapsim_cli_test(cfd_steady_cavity_writes_the_run_directory 0 [[converged in]]
-  --check [[test -s @TMP@/run/cavity.pvd && test -s @TMP@/run/fields/cavity_000000.vtu && head -1 @TMP@/run/residuals.csv | grep -q 'continuity\[1\]' && grep -q '"status": "ok"' @TMP@/run/summary.json && grep -q '"converged": true' @TMP@/run/summary.json]]
+  --check [[test -s @TMP@/run/cavity.pvd && test $(grep -c 'timestep="0"' @TMP@/run/cavity.pvd) -eq 1 && test -s @TMP@/run/fields/cavity_000000.vtu && head -1 @TMP@/run/residuals.csv | grep -q 'continuity\[1\]' && grep -q '"status": "ok"' @TMP@/run/summary.json && grep -q '"converged": true' @TMP@/run/summary.json]]
   -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run "--set=blocks.cavity.generate.cells=[16, 16]")
 flapsim_cli_test(cfd_moving_overset_cylinder_reports_the_assembly_share 0 [[grid motion and overset assembly: [0-9.]+ % of the run time]]
   --check [[test -s @TMP@/run/background.pvd && test -s @TMP@/run/cylinder.pvd && test $(wc -l < @TMP@/run/residuals.csv) -eq 4 && test $(wc -l < @TMP@/run/forces.csv) -eq 5 && head -1 @TMP@/run/forces.csv | grep -q 'cylinder/wall_cd\[1\]' && grep -q motion_assembly_fraction @TMP@/run/summary.json]]

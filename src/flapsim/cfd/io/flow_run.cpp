@@ -317,7 +317,8 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
       const std::string name = fmt::format("fields/{}_{:06d}.vtu", c.blocks[b].name, index);
       const CellField fields[] = {u, p, w, st};
       write_vtu(dir / name, bm, fields);
-      pvd[b].add(state.time, name);
+      // Steady runs are series in iterations: ParaView would stack datasets of equal time.
+      pvd[b].add(steady ? static_cast<double>(index) : state.time, name);
     }
     ++written;
   };
