@@ -9,7 +9,7 @@ FLAPSIM    = $(BUILD)/bin/flapsim
 DEMO_DIR  ?= runs/demo
 CTEST_ARGS ?=
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench paraview-check clean
 
 all: build
 
@@ -40,6 +40,9 @@ demo: build
 	$(FLAPSIM) plot $(DEMO_DIR)/cavity-re100
 	$(FLAPSIM) cfd cases/cfd/moving_cylinder.yaml --set time.end=30 --out $(DEMO_DIR)/moving-cylinder-flow
 	$(FLAPSIM) plot $(DEMO_DIR)/moving-cylinder-flow
+	$(FLAPSIM) cfd cases/cfd/cavity_immersed_cylinder.yaml --set 'blocks.background.generate.cells=[60, 60]' \
+	  --out $(DEMO_DIR)/cavity-immersed-cylinder
+	$(FLAPSIM) plot $(DEMO_DIR)/cavity-immersed-cylinder
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
 
 bench: build
@@ -48,6 +51,14 @@ bench: build
 	$(BUILD)/bench/flapsim_bench_overset
 	$(BUILD)/bench/flapsim_bench_linear
 	$(BUILD)/bench/flapsim_bench_cfd
+
+# Opens the demo's mesh and flow runs in ParaView (its own readers): installs Debian's
+# python3-paraview (about 300 MB, so not part of deps), then scripts/paraview_check.py.
+paraview-check: demo
+	command -v pvpython >/dev/null || { SUDO=; [ "$$(id -u)" -eq 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq --no-install-recommends python3-paraview; }
+	pvpython scripts/paraview_check.py $(DEMO_DIR)/overset-cylinder $(DEMO_DIR)/cavity-re100 \
+	  $(DEMO_DIR)/moving-cylinder-flow $(DEMO_DIR)/cavity-immersed-cylinder
 
 clean:
 	rm -rf $(BUILD)
