@@ -1,8 +1,9 @@
 // Cost of the flow solver (issue 5), per time step and per cell:
 //  - the lid-driven cavity at the sizes of the OpenFOAM comparison (128^2 and 256^2 quads; the
 //    icoFoam cavity tutorial scaled: L = 0.1 m, lid 1 m/s, nu = 0.01 m^2/s, Courant 0.5), with
-//    2 and 3 SIMPLE outer iterations per step (icoFoam: one momentum predictor and 2 PISO
-//    corrections); bench/openfoam_cavity.sh runs icoFoam on the same mesh and step;
+//    2 and 3 SIMPLE outer iterations per step, with and without a shared AMG hierarchy, and
+//    PISO (one momentum predictor and 2 pressure correctors, as icoFoam);
+//    bench/openfoam_cavity.sh runs icoFoam on the same mesh and step;
 //  - a moving overset step (the cylinder of Fig. 4.20), split into grid motion + overset
 //    assembly and the flow solve.
 // Counters: us_per_cell_step, and for the overset run the motion+assembly share.
@@ -52,8 +53,12 @@ void CavityStep(benchmark::State& state) {
   const int outer = static_cast<int>(state.range(1));
   const Mesh m = cavity_mesh(n);
   FlowModel model = cavity_model(m, outer);
-  // Third argument: pressure solves per BoomerAMG hierarchy (1: rebuilt for every solve).
+  // Third argument: pressure solves per BoomerAMG hierarchy (1: rebuilt for every solve);
+  // fourth: pressure correctors per outer iteration (2: PISO as icoFoam runs it, unrelaxed).
   model.coupling.pressure_solver.setup_reuse = static_cast<int>(state.range(2));
+  model.coupling.pressure_correctors = static_cast<int>(state.range(3));
+  if (model.coupling.pressure_correctors > 1)
+    model.coupling.velocity_relaxation = model.coupling.pressure_relaxation = 1.0;
   FlowSolver solver(m, model);
   FlowState s = solver.initial_state(Vec3::Zero(), 0.0);
   const double dt = 0.5 * (0.1 / n) / 1.0;  // Courant 0.5 at the lid speed
@@ -65,8 +70,9 @@ void CavityStep(benchmark::State& state) {
   state.counters["bytes_per_cell"] =
       static_cast<double>(solver.memory_bytes() + m.memory_bytes()) / m.n_cells();
 }
-BENCHMARK(CavityStep)->Args({128, 2, 1})->Args({128, 3, 1})->Args({256, 2, 1})->Args({256, 3, 1})
-    ->Args({128, 2, 2})->Args({128, 3, 3})->Args({256, 2, 2})->Args({256, 3, 3})
+BENCHMARK(CavityStep)->Args({128, 2, 1, 1})->Args({128, 3, 1, 1})->Args({256, 2, 1, 1})->Args({256, 3, 1, 1})
+    ->Args({128, 2, 2, 1})->Args({128, 3, 3, 1})->Args({256, 2, 2, 1})->Args({256, 3, 3, 1})
+    ->Args({128, 1, 2, 2})->Args({256, 1, 2, 2})
     ->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // One step of the moving cylinder on overset grids: move the block, assemble, advance.

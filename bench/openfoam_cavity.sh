@@ -121,7 +121,8 @@ while IFS=, read -r name _ _ _ _ _ _ _ _ _ bytes us; do
   n=$(echo "$name" | cut -d/ -f2)
   outer=$(echo "$name" | cut -d/ -f3)
   reuse=$(echo "$name" | cut -d/ -f4)
+  correctors=$(echo "$name" | cut -d/ -f5)
   us=$(awk -v s="$us" 'BEGIN{printf "%.3f", s * 1e6}')  # the counter is in seconds in CSV
   ratio=$(awk -v a="$us" -v b="${foam_us[$n]}" 'BEGIN{printf "%.2f", a / b}')
-  echo "  ${n}x${n}, ${outer} outer iterations, ${reuse} pressure solve(s) per AMG setup: ${us} us per cell and step (${ratio}x icoFoam)"
+  echo "  ${n}x${n}, ${outer} outer iteration(s) x ${correctors} pressure corrector(s), ${reuse} pressure solve(s) per AMG setup: ${us} us per cell and step (${ratio}x icoFoam)"
 done < "$work/flapsim.csv"

@@ -181,12 +181,23 @@ FlowCase load_flow_case(const std::string& file,
     pvc.first_step_outer_iterations =
         s->integer_or("first_step_outer_iterations", pvc.first_step_outer_iterations, 1, 10000000);
     pvc.tolerance = s->quantity_or("tolerance", kOne, pvc.tolerance, Bounds::positive());
+    pvc.pressure_correctors = s->integer_or("pressure_correctors", 1, 1, 20);
+    if (pvc.pressure_correctors > 1 && disc.time == fvm::TimeScheme::steady)
+      s->fail("pressure_correctors", "PISO correctors are for unsteady runs (time.scheme euler or bdf2)");
     if (auto r = s->optional_child("relaxation")) {
       pvc.velocity_relaxation =
           r->quantity_or("velocity", kOne, pvc.velocity_relaxation, Bounds{0.0, 1.0, true});
       pvc.pressure_relaxation =
-          r->quantity_or("pressure", kOne, pvc.pressure_relaxation, Bounds{0.0, 1.0, true});
+          r->quantity_or("pressure", kOne, pvc.pressure_correctors > 1 ? 1.0 : pvc.pressure_relaxation,
+                         Bounds{0.0, 1.0, true});
+      if (pvc.pressure_correctors > 1 && pvc.pressure_relaxation != 1.0)
+        r->fail("pressure", "PISO (pressure_correctors > 1) does not relax the pressure: give 1");
       r->finish();
+    }
+    if (pvc.pressure_correctors > 1 && !s->has("relaxation")) {
+      // PISO's defaults: no relaxation (icoFoam's).
+      pvc.velocity_relaxation = 1.0;
+      pvc.pressure_relaxation = 1.0;
     }
     const std::string conv = s->choice_or("convection", {"upwind", "linear-upwind", "central"}, "linear-upwind");
     disc.convection = conv == "upwind"    ? fvm::ConvectionScheme::upwind

@@ -445,3 +445,89 @@ TEST(FlowSolver3D, UniformFlowStaysUniformOnADeformingHexBlock) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace flapsim::cfd;
+using namespace flapsim::cfd::fvm;
+using namespace flapsim::cfd::fvm::testing;
+
+TEST(Analytic, TaylorGreenVorticesSolveTheNavierStokesEquations) {
+  // Finite differences of the exact fields: continuity and momentum residuals vanish.
+  const analytic::TaylorGreen tg{1.2, 0.03};
+  const double h = 1e-4;
+  for (const Vec3& x : {Vec3(0.3, 0.7, 0), Vec3(2.1, 1.3, 0), Vec3(-0.4, 2.9, 0)}) {
+    const double t = 0.8;
+    const Vec3 ex(h, 0, 0), ey(0, h, 0);
+    const Vec3 u = tg.velocity(x, t);
+    const Vec3 dudt = (tg.velocity(x, t + h) - tg.velocity(x, t - h)) / (2 * h);
+    const Vec3 dudx = (tg.velocity(x + ex, t) - tg.velocity(x - ex, t)) / (2 * h);
+    const Vec3 dudy = (tg.velocity(x + ey, t) - tg.velocity(x - ey, t)) / (2 * h);
+    const Vec3 lap = (tg.velocity(x + ex, t) + tg.velocity(x - ex, t) + tg.velocity(x + ey, t) +
+                      tg.velocity(x - ey, t) - 4.0 * u) / (h * h);
+    const Vec3 grad_p((tg.pressure(x + ex, t) - tg.pressure(x - ex, t)) / (2 * h),
+                      (tg.pressure(x + ey, t) - tg.pressure(x - ey, t)) / (2 * h), 0.0);
+    EXPECT_NEAR(dudx.x() + dudy.y(), 0.0, 1e-7);
+    const Vec3 r = tg.density * (dudt + u.x() * dudx + u.y() * dudy) + grad_p - tg.viscosity * lap;
+    EXPECT_LT(r.norm(), 1e-5);
+  }
+}
+
+// Taylor-Green vortices in [0, pi]^2 with the exact velocity on the boundary, advanced to t = 2
+// from the exact start; the velocity field against a reference run.
+std::vector<Vec3> taylor_green_run(int outer, int correctors, double alpha_u, double alpha_p, double dt,
+                                   double viscosity = 0.01, double end = 2.0) {
+  const analytic::TaylorGreen tg{1.0, viscosity};
+  const Mesh m = rectangle(24, 24, 0.0, 0.0, std::numbers::pi, std::numbers::pi);
+  FlowModel model;
+  model.fluid = {tg.density, tg.viscosity};
+  model.discretisation.time = TimeScheme::euler;
+  model.coupling.max_outer_iterations = outer;
+  model.coupling.first_step_outer_iterations = outer;
+  model.coupling.tolerance = 1e-12;
+  model.coupling.pressure_correctors = correctors;
+  model.coupling.velocity_relaxation = alpha_u;
+  model.coupling.pressure_relaxation = alpha_p;
+  tight_linear_solvers(model);
+  const BoundaryCondition exact = inlet([tg](const Vec3& x, double t) { return tg.velocity(x, t); });
+  model.boundaries = conditions(m, {{"imin", exact}, {"imax", exact}, {"jmin", exact}, {"jmax", exact}});
+  FlowSolver solver(m, model);
+  FlowState s = solver.initial_state([&](const Vec3& x) { return tg.velocity(x, 0.0); },
+                                     [&](const Vec3& x) { return tg.pressure(x, 0.0); });
+  const int steps = static_cast<int>(std::lround(end / dt));
+  for (int k = 0; k < steps; ++k) solver.advance(s, dt);
+  return s.velocity;
+}
+
+double max_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+TEST(FlowSolver, PisoCorrectorsReachTheCoupledSolutionOfEachStepWhereOneCorrectionFails) {
+  // One momentum predictor per step, nu dt / h^2 = 2.9: the neighbours' share of the velocity
+  // correction that SIMPLE drops is large. One unrelaxed correction per step drifts away from
+  // the coupled solution (SIMPLE iterated to convergence in every step); PISO's correctors
+  // stay with it, a third a little closer than the second.
+  const double dt = 0.05, nu = 0.5, end = 0.5;
+  const auto coupled = taylor_green_run(60, 1, 0.8, 0.5, dt, nu, end);
+  double scale = 0.0;
+  for (const Vec3& u : coupled) scale = std::max(scale, u.norm());
+  const double e2 = max_difference(taylor_green_run(1, 2, 1.0, 1.0, dt, nu, end), coupled) / scale;
+  const double e3 = max_difference(taylor_green_run(1, 3, 1.0, 1.0, dt, nu, end), coupled) / scale;
+  double e1 = INFINITY;
+  try {
+    e1 = max_difference(taylor_green_run(1, 1, 1.0, 1.0, dt, nu, end), coupled) / scale;
+  } catch (const flapsim::SimulationError&) {
+  }
+  std::cout << "max |u - u_coupled| / max |u| at t = 0.5 s: 1 correction " << e1 << ", PISO 2 correctors "
+            << e2 << ", 3 correctors " << e3 << "\n";
+  RecordProperty("piso2_difference", std::to_string(e2));
+  RecordProperty("piso3_difference", std::to_string(e3));
+  EXPECT_LT(e2, 0.005);
+  EXPECT_LE(e3, e2);
+  EXPECT_GT(e1, 100.0 * e2);
+}
+
+}  // namespace

@@ -30,4 +30,13 @@ Vec3 ManufacturedVortex::body_force(const Vec3& x) const {
   return density * convection + grad_p + viscosity * 2.0 * pi * pi * u;
 }
 
+Vec3 TaylorGreen::velocity(const Vec3& x, double t) const {
+  const double decay = std::exp(-2.0 * viscosity / density * t);
+  return decay * Vec3(std::sin(x.x()) * std::cos(x.y()), -std::cos(x.x()) * std::sin(x.y()), 0.0);
+}
+double TaylorGreen::pressure(const Vec3& x, double t) const {
+  const double decay = std::exp(-4.0 * viscosity / density * t);
+  return 0.25 * density * (std::cos(2.0 * x.x()) + std::cos(2.0 * x.y())) * decay;
+}
+
 }  // namespace flapsim::cfd::fvm::analytic

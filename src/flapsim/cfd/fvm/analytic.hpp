@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Exact solutions of the incompressible Navier-Stokes equations that the flow solver is verified
-/// against: plane Poiseuille flow and a manufactured steady vortex array with its source term.
+/// against: plane Poiseuille flow, a manufactured steady vortex array with its source term, and
+/// the decaying Taylor-Green vortices.
 #include "flapsim/cfd/fvm/flow_model.hpp"
 
 namespace flapsim::cfd::fvm::analytic {
@@ -30,6 +31,16 @@ struct ManufacturedVortex {
   Vec3 velocity(const Vec3& x) const;
   double pressure(const Vec3& x) const;
   Vec3 body_force(const Vec3& x) const;
+};
+
+/// Decaying Taylor-Green vortices (Taylor & Green 1937), an unsteady exact solution:
+/// u = (sin x cos y, -cos x sin y) e^{-2 nu t}, p = p_ref + rho/4 (cos 2x + cos 2y) e^{-4 nu t},
+/// nu = viscosity / density (lengths in metres, one vortex per pi x pi square).
+struct TaylorGreen {
+  double density = 1.0;
+  double viscosity = 0.01;
+  Vec3 velocity(const Vec3& x, double t) const;
+  double pressure(const Vec3& x, double t) const;
 };
 
 }  // namespace flapsim::cfd::fvm::analytic

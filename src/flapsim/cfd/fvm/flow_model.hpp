@@ -48,6 +48,10 @@ struct PressureVelocityCoupling {
   /// Eq. (4.21) loose coupling of the pressure correction at interpolation cells; off: the strong
   /// coupling of Eq. (4.11).
   bool loose_overset_coupling = true;
+  /// Pressure corrections per outer iteration of a time step: 1 is SIMPLE; 2 or more are PISO's
+  /// correctors (Issa 1986; icoFoam's nCorrectors), each after adding the neighbours' share of
+  /// the last velocity correction. Needs pressure_relaxation = 1 (PISO does not relax).
+  int pressure_correctors = 1;
   linear::LinearSolverSettings momentum_solver{linear::Method::bicgstab,
                                                linear::Preconditioner::ilu0, 1e-3, 1e-30, 200, 30};
   /// BoomerAMG inside BiCGStab rather than alone: the interpolation rows of overset grids make

@@ -72,6 +72,7 @@ struct FlowSolver::Work {
   std::vector<double> iface_velocity_flux;  // u_I . S of the last iterate (relaxation memory)
   // Values at the immersed faces: velocity components, pressure, pressure correction.
   std::vector<double> ib_component[3], ib_pressure, ib_pc;
+  std::vector<Vec3> u_before, u_last;  // PISO: the velocity at the start of the last corrector
   TimeCoefficients tc;
 };
 
@@ -92,6 +93,13 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
       work_(std::make_unique<Work>(m)) {
   if (!(model_.fluid.density > 0.0) || !(model_.fluid.viscosity > 0.0))
     throw ConfigError("flow model: density and viscosity must be positive");
+  if (model_.coupling.pressure_correctors < 1 || model_.coupling.pressure_correctors > 20)
+    throw ConfigError(fmt::format("flow model: pressure_correctors = {} (1..20)",
+                                  model_.coupling.pressure_correctors));
+  if (model_.coupling.pressure_correctors > 1 && model_.coupling.pressure_relaxation != 1.0)
+    throw ConfigError(fmt::format("flow model: {} pressure correctors (PISO) need pressure relaxation 1, "
+                                  "not {}", model_.coupling.pressure_correctors,
+                                  model_.coupling.pressure_relaxation));
   const auto& patches = m.patches();
   if (model_.boundaries.size() != patches.size())
     throw ConfigError(fmt::format("mesh '{}': {} boundary conditions for {} patches", m.name(),
@@ -439,6 +447,288 @@ void FlowSolver::update_boundary_values(FlowState& s, double t, bool pressure_on
   }
 }
 
+void FlowSolver::neighbour_correction(FlowState& s) {
+  // PISO's second and later correctors: u_P += -sum_nb a_nb u'_nb / a_P, u' the last correction.
+  const mesh::Mesh& m = mesh_;
+  Work& w = *work_;
+  const linear::CsrMatrix& a = w.momentum.matrix();
+  for (int k = 0; k < m.dimension(); ++k) {
+    for (Index c = 0; c < m.n_cells(); ++c) w.x[c] = s.velocity[c][k] - w.u_before[c][k];
+    w.residual = a * w.x;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      if (!coupling_.empty() && !coupling_.active(c)) continue;
+      const double a_p = w.momentum.diagonal(c);
+      s.velocity[c][k] -= (w.residual[c] - a_p * w.x[c]) / a_p;
+    }
+  }
+  interpolate_fringe(s.velocity);
+}
+
+void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, IterationReport& report) {
+  const mesh::Mesh& m = mesh_;
+  const FvGeometry& g = geometry_;
+  Work& w = *work_;
+  const auto& disc = model_.discretisation;
+  const auto& pvc = model_.coupling;
+  const bool high_order = pvc.high_order_face_interpolation;
+  const Index nc = m.n_cells();
+  const Index ni = m.n_internal_faces();
+  const Index nf = m.n_faces();
+  const int dim = m.dimension();
+  const double t = s.time;
+  const double alpha = pvc.velocity_relaxation;
+  // Rhie-Chow face fluxes (4.13) of the predicted velocity, with the fix (4.19).
+  const bool fix = transient && pvc.small_time_step_fix;
+  // Eq. (4.19) history of face f: sum over the stored levels of -c_l (F - ubar . S)^{n-l}.
+  const auto history = [&, h0 = -w.tc.c1, h1 = -w.tc.c2](Index f) {
+    double h = h0 * s.face_correction_old[0][f];
+    if (h1 != 0.0) h += h1 * s.face_correction_old[1][f];
+    return h;
+  };
+  for (Index f = 0; f < ni; ++f) {
+    if (skip_face(f)) {
+      s.flux[f] = 0.0;
+      continue;
+    }
+    const Index p = m.face_owner(f);
+    const Index n = m.face_neighbour(f);
+    const double lam = g.lambda[f];
+    Vec3 uf;
+    for (int k = 0; k < 3; ++k)
+      uf[k] = k < dim ? face_value(g, f, s.velocity[p][k], s.velocity[n][k], w.grad_u[k][p],
+                                   w.grad_u[k][n], high_order)
+                      : 0.0;
+    const double coef = (1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n];
+    const Vec3 d = m.cell_centroid(n) - m.cell_centroid(p);
+    const Vec3 gp = (1.0 - lam) * w.grad_p[p] + lam * w.grad_p[n];
+    double flux = uf.dot(m.face_area_vector(f)) -
+                  coef * g.area[f] * ((s.pressure[n] - s.pressure[p]) - gp.dot(d)) / g.d_dot_n[f] +
+                  w.relaxation_memory[f];
+    if (fix) {
+      const double beta = (1.0 - lam) * w.transient_weight[p] + lam * w.transient_weight[n];
+      flux += beta * history(f);
+    }
+    s.flux[f] = flux;
+  }
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const mesh::Patch& patch = m.patches()[pi];
+    const BoundaryCondition& bc = model_.boundaries[pi];
+    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
+      const Index b = f - ni;
+      const Index p = m.face_owner(f);
+      const Vec3& sf = m.face_area_vector(f);
+      switch (bc.type) {
+        case BcType::pressure_outlet: {
+          const Vec3 d = m.face_centroid(f) - m.cell_centroid(p);
+          double flux = s.velocity[p].dot(sf) -
+                        w.volume_over_a[p] * g.area[f] *
+                            ((s.boundary_pressure[b] - s.pressure[p]) - w.grad_p[p].dot(d)) /
+                            g.d_dot_n[f] +
+                        w.relaxation_memory[f];
+          if (fix) {
+            flux += w.transient_weight[p] * history(f);
+          }
+          s.flux[f] = flux;
+          break;
+        }
+        case BcType::velocity_inlet:
+          s.flux[f] = s.boundary_velocity[b].dot(sf);
+          break;
+        case BcType::wall:
+          // The wall moves with the grid (its swept volume) plus its own sliding velocity.
+          s.flux[f] = w.grid_flux[f] + (bc.velocity ? bc.velocity(m.face_centroid(f), t).dot(sf) : 0.0);
+          break;
+        case BcType::symmetry:
+        case BcType::slip:
+        case BcType::overset:
+          s.flux[f] = w.grid_flux[f];
+          break;
+      }
+    }
+  }
+
+  // Immersed faces carry the solid's volume flux (owner orientation), left out of the correction.
+  for (std::size_t i = 0; i < immersed_.size(); ++i)
+    s.flux[immersed_[i].face] = immersed_velocity_[i].dot(m.face_area_vector(immersed_[i].face));
+
+  // Step 3, Eq. (4.10): pressure correction from the continuity imbalance of the face fluxes.
+  std::fill(w.divergence.begin(), w.divergence.end(), 0.0);
+  for (Index f = 0; f < ni; ++f) {
+    w.divergence[m.face_owner(f)] += s.flux[f];
+    w.divergence[m.face_neighbour(f)] -= s.flux[f];
+  }
+  const bool loose = !coupling_.empty() && pvc.loose_overset_coupling;
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    // Loose coupling: an overset boundary face's flux is its interpolation-face flux below.
+    if (loose && model_.boundaries[pi].type == BcType::overset) continue;
+    const mesh::Patch& patch = m.patches()[pi];
+    for (Index f = patch.start; f < patch.start + patch.size; ++f) w.divergence[m.face_owner(f)] += s.flux[f];
+  }
+  if (loose) {
+    // Eq. (4.21): the flux through an interpolation face, Rhie-Chow with the velocity and the
+    // pressure interpolated from the other block to the face centroid.
+    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
+      const Index f = w.iface_face[i];
+      const Index c = w.iface_cell[i];
+      Vec3 u = Vec3::Zero();
+      double pf = 0.0;
+      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j) {
+        u += w.iface_weights[j] * s.velocity[coupling_.donors[k]];
+        pf += w.iface_weights[j] * s.pressure[coupling_.donors[k]];
+      }
+      // Out of c: the face's area vector points out of its owner.
+      const Vec3 sf = m.face_owner(f) == c ? m.face_area_vector(f) : Vec3(-m.face_area_vector(f));
+      const Vec3 d = m.face_centroid(f) - m.cell_centroid(c);
+      const double dn = d.dot(sf) / sf.norm();
+      w.iface_coef[i] = w.volume_over_a[c] * sf.norm() / dn;
+      // The memories of the Rhie-Chow faces, for the same reasons: under-relaxation (Majumdar)
+      // and Eq. (4.19). face_correction holds F_I - u_I . S out of c (finish_step).
+      const double sign = m.face_owner(f) == c ? 1.0 : -1.0;
+      double flux = u.dot(sf) - w.iface_coef[i] * ((pf - s.pressure[c]) - w.grad_p[c].dot(d)) +
+                    (1.0 - alpha) * (w.iface_flux[i] - w.iface_velocity_flux[i]);
+      if (fix) {
+        flux += w.transient_weight[c] * sign * history(f);
+      }
+      w.iface_velocity_flux[i] = u.dot(sf);
+      w.iface_flux[i] = flux;
+      w.divergence[c] += w.iface_flux[i];
+    }
+  }
+  // The cell pinned in a closed domain takes the global imbalance that overset interpolation
+  // (not conservative) leaves; it is not a residual of the iteration, so it is left out.
+  Index pin = -1;
+  if (!has_fixed_pressure_) {
+    pin = 0;
+    while (!coupling_.empty() && !coupling_.active(pin)) ++pin;
+  }
+  double imbalance = 0.0, flux_sum = 0.0;
+  for (Index c = 0; c < nc; ++c)
+    if (c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c))))
+      imbalance += std::abs(w.divergence[c]);
+  for (Index f = 0; f < nf; ++f) flux_sum += std::abs(s.flux[f]);
+  // Relative to the flux through all faces (the flow's own scale).
+  // The residual of the iteration is the first corrector's (the predicted velocity's).
+  if (first) report.continuity_residual = flux_sum > 0.0 ? imbalance / flux_sum : 0.0;
+
+  FvMatrix& ap = w.pressure;
+  ap.zero();
+  for (Index f = 0; f < ni; ++f) {
+    if (skip_face(f)) continue;
+    const Index p = m.face_owner(f);
+    const Index n = m.face_neighbour(f);
+    const double lam = g.lambda[f];
+    const double k = ((1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n]) * g.area[f] /
+                     g.d_dot_n[f];
+    ap.diagonal(p) += k;
+    ap.diagonal(n) += k;
+    ap.owner_neighbour(f) -= k;
+    ap.neighbour_owner(f) -= k;
+  }
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    if (model_.boundaries[pi].type != BcType::pressure_outlet) continue;
+    const mesh::Patch& patch = m.patches()[pi];
+    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
+      const Index p = m.face_owner(f);
+      ap.diagonal(p) += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f];
+    }
+  }
+  for (Index c = 0; c < nc; ++c) w.pc_rhs[c] = -w.divergence[c];
+  if (!coupling_.empty())
+    for (Index c = 0; c < nc; ++c) {
+      if (coupling_.active(c)) continue;
+      if (coupling_.fringe(c) && loose) continue;
+      if (coupling_.fringe(c)) {
+        // Eq. (4.11), strong coupling: the corrected pressure satisfies the interpolation.
+        ap.set_interpolation_row(c, coupling_);
+        double r = s.pressure[c];
+        for (Index k = coupling_.offsets[c]; k < coupling_.offsets[c + 1]; ++k)
+          r -= coupling_.weights[k] * s.pressure[coupling_.donors[k]];
+        w.pc_rhs[c] = -r;
+      } else {
+        ap.set_identity_row(c);
+        w.pc_rhs[c] = 0.0;
+      }
+    }
+  if (loose) {
+    // Eq. (4.21): an interpolation face couples its fringe cell to the other block's donors.
+    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
+      const Index c = w.iface_cell[i];
+      ap.diagonal(c) += w.iface_coef[i];
+      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j)
+        ap.donor(k) -= w.iface_coef[i] * w.iface_weights[j];
+    }
+  }
+  if (pin >= 0) {
+    // Closed domain: the pressure level is free and the system singular but consistent, so
+    // pinning one active cell's correction to zero leaves every other equation satisfied.
+    ap.set_identity_row(pin);
+    w.pc_rhs[pin] = 0.0;
+  }
+  w.pc.setZero();
+  const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
+  report.pressure_iterations += pst.iterations;
+  if (!pst.converged) ++report.linear_not_converged;
+  if (!std::isfinite(pst.final_residual)) report.finite = false;
+
+  // Step 5, Eq. (4.12): corrections of face fluxes, pressure and cell velocities.
+  for (Index f = 0; f < ni; ++f) {
+    if (skip_face(f)) continue;
+    const Index p = m.face_owner(f);
+    const Index n = m.face_neighbour(f);
+    const double lam = g.lambda[f];
+    const double k = ((1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n]) * g.area[f] /
+                     g.d_dot_n[f];
+    s.flux[f] -= k * (w.pc[n] - w.pc[p]);
+  }
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const mesh::Patch& patch = m.patches()[pi];
+    const bool outlet = model_.boundaries[pi].type == BcType::pressure_outlet;
+    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
+      const Index p = m.face_owner(f);
+      if (outlet) s.flux[f] += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f] * w.pc[p];
+      w.pc_boundary[f - ni] = outlet ? 0.0 : w.pc[p];
+    }
+  }
+  const double alpha_p = pvc.pressure_relaxation;
+  for (Index c = 0; c < nc; ++c) s.pressure[c] += alpha_p * w.pc[c];
+  {
+    std::span<const double> pc(w.pc.data(), static_cast<std::size_t>(nc));
+    if (disc.gradient == GradientScheme::least_squares)
+      least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
+    else
+      gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
+    // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
+    for (const ImmersedFace& ib : immersed_) {
+      const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
+      if (disc.gradient == GradientScheme::least_squares) {
+        const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
+        w.grad_pc[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((pc[ib.cell] - pc[ib.hidden]) / d.squaredNorm()));
+      } else {
+        w.grad_pc[ib.cell] += (pc[ib.cell] - 0.5 * (pc[o] + pc[n])) / m.cell_volume(ib.cell) * ib.area_vector;
+      }
+    }
+  }
+  for (Index c = 0; c < nc; ++c) {
+    if (!coupling_.empty() && !coupling_.active(c)) continue;
+    Vec3 du = w.volume_over_a[c] * w.grad_pc[c];
+    if (dim == 2) du.z() = 0.0;
+    s.velocity[c] -= du;
+  }
+  interpolate_fringe(s.velocity);
+  if (loose) {
+    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
+      const Index c = w.iface_cell[i];
+      double pcf = 0.0;
+      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j)
+        pcf += w.iface_weights[j] * w.pc[coupling_.donors[k]];
+      w.iface_flux[i] -= w.iface_coef[i] * (pcf - w.pc[c]);
+    }
+  } else {
+    interpolate_fringe(s.pressure);
+  }
+
+}
+
 IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transient) {
   const mesh::Mesh& m = mesh_;
   const FvGeometry& g = geometry_;
@@ -638,253 +928,23 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
       report.finite = false;
     for (Index c = 0; c < nc; ++c) s.velocity[c][k] = w.x[c];
   }
-  // Rhie-Chow face fluxes (4.13) of the predicted velocity, with the fix (4.19).
-  const bool fix = transient && pvc.small_time_step_fix;
-  // Eq. (4.19) history of face f: sum over the stored levels of -c_l (F - ubar . S)^{n-l}.
-  const auto history = [&, h0 = -w.tc.c1, h1 = -w.tc.c2](Index f) {
-    double h = h0 * s.face_correction_old[0][f];
-    if (h1 != 0.0) h += h1 * s.face_correction_old[1][f];
-    return h;
-  };
-  for (Index f = 0; f < ni; ++f) {
-    if (skip_face(f)) {
-      s.flux[f] = 0.0;
-      continue;
+  // Steps 2-5, once (SIMPLE) or, with PISO correctors (Issa 1986), again after adding the
+  // neighbours' share of the last velocity correction that SIMPLE leaves out.
+  const int correctors = transient ? pvc.pressure_correctors : 1;
+  for (int corr = 0; corr < correctors; ++corr) {
+    if (corr > 0) {
+      // u_before: the velocity at the start of the last corrector, so that its whole change
+      // (neighbour share and pressure part) enters this one's neighbour share.
+      w.u_last = s.velocity;
+      neighbour_correction(s);
+      w.u_before.swap(w.u_last);
+      // The velocity now holds the whole corrected pressure's gradient (pressure relaxation 1).
+      for (Index c = 0; c < nc; ++c) w.grad_p[c] += w.grad_pc[c];
+      update_boundary_values(s, t, true);
+    } else if (correctors > 1) {
+      w.u_before = s.velocity;
     }
-    const Index p = m.face_owner(f);
-    const Index n = m.face_neighbour(f);
-    const double lam = g.lambda[f];
-    Vec3 uf;
-    for (int k = 0; k < 3; ++k)
-      uf[k] = k < dim ? face_value(g, f, s.velocity[p][k], s.velocity[n][k], w.grad_u[k][p],
-                                   w.grad_u[k][n], high_order)
-                      : 0.0;
-    const double coef = (1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n];
-    const Vec3 d = m.cell_centroid(n) - m.cell_centroid(p);
-    const Vec3 gp = (1.0 - lam) * w.grad_p[p] + lam * w.grad_p[n];
-    double flux = uf.dot(m.face_area_vector(f)) -
-                  coef * g.area[f] * ((s.pressure[n] - s.pressure[p]) - gp.dot(d)) / g.d_dot_n[f] +
-                  w.relaxation_memory[f];
-    if (fix) {
-      const double beta = (1.0 - lam) * w.transient_weight[p] + lam * w.transient_weight[n];
-      flux += beta * history(f);
-    }
-    s.flux[f] = flux;
-  }
-  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
-    const mesh::Patch& patch = m.patches()[pi];
-    const BoundaryCondition& bc = model_.boundaries[pi];
-    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
-      const Index b = f - ni;
-      const Index p = m.face_owner(f);
-      const Vec3& sf = m.face_area_vector(f);
-      switch (bc.type) {
-        case BcType::pressure_outlet: {
-          const Vec3 d = m.face_centroid(f) - m.cell_centroid(p);
-          double flux = s.velocity[p].dot(sf) -
-                        w.volume_over_a[p] * g.area[f] *
-                            ((s.boundary_pressure[b] - s.pressure[p]) - w.grad_p[p].dot(d)) /
-                            g.d_dot_n[f] +
-                        w.relaxation_memory[f];
-          if (fix) {
-            flux += w.transient_weight[p] * history(f);
-          }
-          s.flux[f] = flux;
-          break;
-        }
-        case BcType::velocity_inlet:
-          s.flux[f] = s.boundary_velocity[b].dot(sf);
-          break;
-        case BcType::wall:
-          // The wall moves with the grid (its swept volume) plus its own sliding velocity.
-          s.flux[f] = w.grid_flux[f] + (bc.velocity ? bc.velocity(m.face_centroid(f), t).dot(sf) : 0.0);
-          break;
-        case BcType::symmetry:
-        case BcType::slip:
-        case BcType::overset:
-          s.flux[f] = w.grid_flux[f];
-          break;
-      }
-    }
-  }
-
-  // Immersed faces carry the solid's volume flux (owner orientation), left out of the correction.
-  for (std::size_t i = 0; i < immersed_.size(); ++i)
-    s.flux[immersed_[i].face] = immersed_velocity_[i].dot(m.face_area_vector(immersed_[i].face));
-
-  // Step 3, Eq. (4.10): pressure correction from the continuity imbalance of the face fluxes.
-  std::fill(w.divergence.begin(), w.divergence.end(), 0.0);
-  for (Index f = 0; f < ni; ++f) {
-    w.divergence[m.face_owner(f)] += s.flux[f];
-    w.divergence[m.face_neighbour(f)] -= s.flux[f];
-  }
-  const bool loose = !coupling_.empty() && pvc.loose_overset_coupling;
-  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
-    // Loose coupling: an overset boundary face's flux is its interpolation-face flux below.
-    if (loose && model_.boundaries[pi].type == BcType::overset) continue;
-    const mesh::Patch& patch = m.patches()[pi];
-    for (Index f = patch.start; f < patch.start + patch.size; ++f) w.divergence[m.face_owner(f)] += s.flux[f];
-  }
-  if (loose) {
-    // Eq. (4.21): the flux through an interpolation face, Rhie-Chow with the velocity and the
-    // pressure interpolated from the other block to the face centroid.
-    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
-      const Index f = w.iface_face[i];
-      const Index c = w.iface_cell[i];
-      Vec3 u = Vec3::Zero();
-      double pf = 0.0;
-      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j) {
-        u += w.iface_weights[j] * s.velocity[coupling_.donors[k]];
-        pf += w.iface_weights[j] * s.pressure[coupling_.donors[k]];
-      }
-      // Out of c: the face's area vector points out of its owner.
-      const Vec3 sf = m.face_owner(f) == c ? m.face_area_vector(f) : Vec3(-m.face_area_vector(f));
-      const Vec3 d = m.face_centroid(f) - m.cell_centroid(c);
-      const double dn = d.dot(sf) / sf.norm();
-      w.iface_coef[i] = w.volume_over_a[c] * sf.norm() / dn;
-      // The memories of the Rhie-Chow faces, for the same reasons: under-relaxation (Majumdar)
-      // and Eq. (4.19). face_correction holds F_I - u_I . S out of c (finish_step).
-      const double sign = m.face_owner(f) == c ? 1.0 : -1.0;
-      double flux = u.dot(sf) - w.iface_coef[i] * ((pf - s.pressure[c]) - w.grad_p[c].dot(d)) +
-                    (1.0 - alpha) * (w.iface_flux[i] - w.iface_velocity_flux[i]);
-      if (fix) {
-        flux += w.transient_weight[c] * sign * history(f);
-      }
-      w.iface_velocity_flux[i] = u.dot(sf);
-      w.iface_flux[i] = flux;
-      w.divergence[c] += w.iface_flux[i];
-    }
-  }
-  // The cell pinned in a closed domain takes the global imbalance that overset interpolation
-  // (not conservative) leaves; it is not a residual of the iteration, so it is left out.
-  Index pin = -1;
-  if (!has_fixed_pressure_) {
-    pin = 0;
-    while (!coupling_.empty() && !coupling_.active(pin)) ++pin;
-  }
-  double imbalance = 0.0, flux_sum = 0.0;
-  for (Index c = 0; c < nc; ++c)
-    if (c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c))))
-      imbalance += std::abs(w.divergence[c]);
-  for (Index f = 0; f < nf; ++f) flux_sum += std::abs(s.flux[f]);
-  // Relative to the flux through all faces (the flow's own scale).
-  report.continuity_residual = flux_sum > 0.0 ? imbalance / flux_sum : 0.0;
-
-  FvMatrix& ap = w.pressure;
-  ap.zero();
-  for (Index f = 0; f < ni; ++f) {
-    if (skip_face(f)) continue;
-    const Index p = m.face_owner(f);
-    const Index n = m.face_neighbour(f);
-    const double lam = g.lambda[f];
-    const double k = ((1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n]) * g.area[f] /
-                     g.d_dot_n[f];
-    ap.diagonal(p) += k;
-    ap.diagonal(n) += k;
-    ap.owner_neighbour(f) -= k;
-    ap.neighbour_owner(f) -= k;
-  }
-  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
-    if (model_.boundaries[pi].type != BcType::pressure_outlet) continue;
-    const mesh::Patch& patch = m.patches()[pi];
-    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
-      const Index p = m.face_owner(f);
-      ap.diagonal(p) += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f];
-    }
-  }
-  for (Index c = 0; c < nc; ++c) w.pc_rhs[c] = -w.divergence[c];
-  if (!coupling_.empty())
-    for (Index c = 0; c < nc; ++c) {
-      if (coupling_.active(c)) continue;
-      if (coupling_.fringe(c) && loose) continue;
-      if (coupling_.fringe(c)) {
-        // Eq. (4.11), strong coupling: the corrected pressure satisfies the interpolation.
-        ap.set_interpolation_row(c, coupling_);
-        double r = s.pressure[c];
-        for (Index k = coupling_.offsets[c]; k < coupling_.offsets[c + 1]; ++k)
-          r -= coupling_.weights[k] * s.pressure[coupling_.donors[k]];
-        w.pc_rhs[c] = -r;
-      } else {
-        ap.set_identity_row(c);
-        w.pc_rhs[c] = 0.0;
-      }
-    }
-  if (loose) {
-    // Eq. (4.21): an interpolation face couples its fringe cell to the other block's donors.
-    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
-      const Index c = w.iface_cell[i];
-      ap.diagonal(c) += w.iface_coef[i];
-      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j)
-        ap.donor(k) -= w.iface_coef[i] * w.iface_weights[j];
-    }
-  }
-  if (pin >= 0) {
-    // Closed domain: the pressure level is free and the system singular but consistent, so
-    // pinning one active cell's correction to zero leaves every other equation satisfied.
-    ap.set_identity_row(pin);
-    w.pc_rhs[pin] = 0.0;
-  }
-  w.pc.setZero();
-  const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
-  report.pressure_iterations = pst.iterations;
-  if (!pst.converged) ++report.linear_not_converged;
-  if (!std::isfinite(pst.final_residual)) report.finite = false;
-
-  // Step 5, Eq. (4.12): corrections of face fluxes, pressure and cell velocities.
-  for (Index f = 0; f < ni; ++f) {
-    if (skip_face(f)) continue;
-    const Index p = m.face_owner(f);
-    const Index n = m.face_neighbour(f);
-    const double lam = g.lambda[f];
-    const double k = ((1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n]) * g.area[f] /
-                     g.d_dot_n[f];
-    s.flux[f] -= k * (w.pc[n] - w.pc[p]);
-  }
-  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
-    const mesh::Patch& patch = m.patches()[pi];
-    const bool outlet = model_.boundaries[pi].type == BcType::pressure_outlet;
-    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
-      const Index p = m.face_owner(f);
-      if (outlet) s.flux[f] += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f] * w.pc[p];
-      w.pc_boundary[f - ni] = outlet ? 0.0 : w.pc[p];
-    }
-  }
-  const double alpha_p = pvc.pressure_relaxation;
-  for (Index c = 0; c < nc; ++c) s.pressure[c] += alpha_p * w.pc[c];
-  {
-    std::span<const double> pc(w.pc.data(), static_cast<std::size_t>(nc));
-    if (disc.gradient == GradientScheme::least_squares)
-      least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
-    else
-      gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
-    // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
-    for (const ImmersedFace& ib : immersed_) {
-      const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
-      if (disc.gradient == GradientScheme::least_squares) {
-        const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
-        w.grad_pc[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((pc[ib.cell] - pc[ib.hidden]) / d.squaredNorm()));
-      } else {
-        w.grad_pc[ib.cell] += (pc[ib.cell] - 0.5 * (pc[o] + pc[n])) / m.cell_volume(ib.cell) * ib.area_vector;
-      }
-    }
-  }
-  for (Index c = 0; c < nc; ++c) {
-    if (!coupling_.empty() && !coupling_.active(c)) continue;
-    Vec3 du = w.volume_over_a[c] * w.grad_pc[c];
-    if (dim == 2) du.z() = 0.0;
-    s.velocity[c] -= du;
-  }
-  interpolate_fringe(s.velocity);
-  if (loose) {
-    for (std::size_t i = 0; i < w.iface_face.size(); ++i) {
-      const Index c = w.iface_cell[i];
-      double pcf = 0.0;
-      for (Index k = coupling_.offsets[c], j = w.iface_offsets[i]; k < coupling_.offsets[c + 1]; ++k, ++j)
-        pcf += w.iface_weights[j] * w.pc[coupling_.donors[k]];
-      w.iface_flux[i] -= w.iface_coef[i] * (pcf - w.pc[c]);
-    }
-  } else {
-    interpolate_fringe(s.pressure);
+    pressure_correction(s, transient, corr == 0, report);
   }
 
   // Divergence of the cell velocity (Sec. 4.3.2's continuity residual), face-interpolated.

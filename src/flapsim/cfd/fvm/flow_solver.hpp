@@ -118,6 +118,11 @@ class FlowSolver {
   struct Work;
   IterationReport outer_iteration(FlowState& state, double dt, bool transient);
   void update_boundary_values(FlowState& state, double t, bool pressure_only) const;
+  /// Steps 2-5 of SIMPLE: Rhie-Chow fluxes of the current velocity, the pressure correction and
+  /// the corrections (`first`: the continuity residual of the report is this one's).
+  void pressure_correction(FlowState& state, bool transient, bool first, IterationReport& report);
+  /// PISO: adds the neighbours' share of the last velocity correction (Issa 1986).
+  void neighbour_correction(FlowState& state);
   void finish_step(FlowState& state);
   /// Cell gradient (Gauss or least squares); `immersed` (empty, or one value per immersed face)
   /// replaces the hidden cell's value at the immersed faces by the face value.
