@@ -6,9 +6,13 @@
 #include <random>
 #include <string>
 
+#include <memory>
+
 #include "flapsim/cfd/fvm/flow_solver.hpp"
 #include "flapsim/cfd/mesh/mesh.hpp"
+#include "flapsim/cfd/mesh/mesh_union.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
+#include "flapsim/cfd/overset/assembly.hpp"
 
 namespace flapsim::cfd::fvm::testing {
 
@@ -50,6 +54,61 @@ inline BoundaryCondition inlet(VelocityFunction v) {
 inline BoundaryCondition outlet(double p = 0.0) { return {BcType::pressure_outlet, {}, p, "outlet"}; }
 inline BoundaryCondition uniform_inlet(const Vec3& u) {
   return inlet([u](const Vec3&, double) { return u; });
+}
+
+/// A background ("bg") and one child block ("child"), joined into one mesh, with the overset
+/// grid that assembles them and the solver.
+struct OversetRun {
+  std::unique_ptr<overset::OversetGrid> grid;
+  mesh::MeshUnion join;
+  std::unique_ptr<FlowSolver> solver;
+  FlowState state;
+  overset::Assembly assembly;
+  std::vector<Vec3> reference;  ///< the child's reference nodes
+
+  void assemble() {
+    grid->assemble({}, assembly);
+    solver->set_overset(make_overset_coupling(assembly, join.cell_offsets), state);
+  }
+  /// Indices of all immersed faces (an immersed child's whole surface).
+  std::vector<std::size_t> all_immersed() const {
+    std::vector<std::size_t> i(solver->immersed_faces().size());
+    for (std::size_t k = 0; k < i.size(); ++k) i[k] = k;
+    return i;
+  }
+};
+
+/// transition > 0: the child is a body-fitted overset block, its patch "outer" the overset
+/// boundary ("wall", if it has one, seeds the cut); transition == 0: the child is an immersed
+/// solid (its own patches get walls, never used). `bcs` by union patch name ("bg/...").
+inline std::unique_ptr<OversetRun> make_overset_run(Mesh background, Mesh child, double transition,
+                                                    FlowModel model,
+                                                    std::map<std::string, BoundaryCondition> bcs,
+                                                    const Vec3& initial) {
+  auto r = std::make_unique<OversetRun>();
+  background.set_name("bg");
+  child.set_name("child");
+  r->reference = child.points();
+  overset::BlockSpec spec;
+  spec.parent = 0;
+  spec.cut.outer_patch = "outer";
+  if (transition > 0.0) {
+    spec.cut.wall_patch = child.find_patch("wall") >= 0 ? "wall" : "";
+    spec.cut.transition_width = transition;
+    bcs["child/outer"] = {BcType::overset, {}, 0.0, "overset"};
+  } else {
+    spec.immersed = true;
+    for (const auto& p : child.patches()) bcs["child/" + p.name] = {BcType::wall, {}, 0.0, "immersed"};
+  }
+  const Mesh* blocks[] = {&background, &child};
+  r->join = mesh::mesh_union(blocks);
+  r->grid = std::make_unique<overset::OversetGrid>(std::vector<Mesh>{background, child},
+                                                   std::vector<overset::BlockSpec>{{}, spec});
+  model.boundaries = conditions(r->join.mesh, bcs);
+  r->solver = std::make_unique<FlowSolver>(r->join.mesh, model);
+  r->state = r->solver->initial_state(initial, 0.0);
+  r->assemble();
+  return r;
 }
 
 /// Linear solves to tight tolerances: the tests measure the discretisation, not the linear

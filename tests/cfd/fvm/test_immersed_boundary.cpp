@@ -22,54 +22,6 @@ using namespace flapsim::cfd::fvm;
 using namespace flapsim::cfd::fvm::testing;
 using mesh::Index;
 
-// A background, a solid (immersed, or a body-fitted block with `transition` > 0) and the solver.
-struct Run {
-  std::unique_ptr<overset::OversetGrid> grid;
-  mesh::MeshUnion join;
-  std::unique_ptr<FlowSolver> solver;
-  FlowState state;
-  overset::Assembly assembly;
-  std::vector<Vec3> reference;
-
-  void assemble() {
-    grid->assemble({}, assembly);
-    solver->set_overset(make_overset_coupling(assembly, join.cell_offsets), state);
-  }
-  std::vector<std::size_t> all_immersed() const {
-    std::vector<std::size_t> i(solver->immersed_faces().size());
-    for (std::size_t k = 0; k < i.size(); ++k) i[k] = k;
-    return i;
-  }
-};
-
-std::unique_ptr<Run> make_run(Mesh background, Mesh solid, double transition, FlowModel model,
-                              std::map<std::string, BoundaryCondition> bcs, const Vec3& initial) {
-  auto r = std::make_unique<Run>();
-  background.set_name("bg");
-  solid.set_name("solid");
-  r->reference = solid.points();
-  overset::BlockSpec spec;
-  spec.parent = 0;
-  spec.cut.outer_patch = "outer";
-  if (transition > 0.0) {
-    spec.cut.wall_patch = "wall";
-    spec.cut.transition_width = transition;
-    bcs["solid/outer"] = {BcType::overset, {}, 0.0, "overset"};
-  } else {
-    spec.immersed = true;
-    for (const auto& p : solid.patches()) bcs["solid/" + p.name] = wall();
-  }
-  const Mesh* blocks[] = {&background, &solid};
-  r->join = mesh::mesh_union(blocks);
-  r->grid = std::make_unique<overset::OversetGrid>(std::vector<Mesh>{background, solid},
-                                                   std::vector<overset::BlockSpec>{{}, spec});
-  model.boundaries = conditions(r->join.mesh, bcs);
-  r->solver = std::make_unique<FlowSolver>(r->join.mesh, model);
-  r->state = r->solver->initial_state(initial, 0.0);
-  r->assemble();
-  return r;
-}
-
 // A rectangle whose four sides are one patch "outer".
 Mesh slab(double x0, double y0, double x1, double y1) {
   auto b = mesh::structured_block("slab", 5, 3, 1, [&](int i, int j, int) {
@@ -94,7 +46,7 @@ TEST(ImmersedBoundary, AnImmersedWallOnGridLinesGivesTheBodyFittedChannel) {
   const auto profile = [=](const Vec3& x, double) {
     return x.y() < h ? parabolic_profile(u_max, x.y(), h, Vec3::UnitX()) : Vec3(Vec3::Zero());
   };
-  auto ib = make_run(rectangle(40, 12, 0.0, 0.0, 2.0, 0.4), slab(0.01, 0.3, 1.99, 0.39), 0.0, model,
+  auto ib = make_overset_run(rectangle(40, 12, 0.0, 0.0, 2.0, 0.4), slab(0.01, 0.3, 1.99, 0.39), 0.0, model,
                      {{"bg/imin", inlet(profile)}, {"bg/imax", outlet()}, {"bg/jmin", wall()},
                       {"bg/jmax", wall()}},
                      Vec3::Zero());
@@ -145,7 +97,7 @@ TEST(ImmersedBoundary, UniformFlowStaysUniformPastASolidMovingWithIt) {
   dp.centre = Vec3(0.6, 0.5, 0.0);
   dp.radius = 0.15;
   dp.n_around = 48;
-  auto r = make_run(rectangle(40, 20, 0.0, 0.0, 2.0, 1.0), Mesh::from_elements(generate::disc(dp)), 0.0, model,
+  auto r = make_overset_run(rectangle(40, 20, 0.0, 0.0, 2.0, 1.0), Mesh::from_elements(generate::disc(dp)), 0.0, model,
                     {{"bg/imin", uniform_inlet(u_inf)}, {"bg/jmin", uniform_inlet(u_inf)},
                      {"bg/jmax", uniform_inlet(u_inf)}, {"bg/imax", outlet()}},
                     u_inf);
@@ -196,21 +148,21 @@ TEST(ImmersedBoundary, CavityCylinderAgreesWithTheBodyFittedOversetGrid) {
   og.n_radial = 14;
   og.growth = 1.06;
   std::map<std::string, BoundaryCondition> fitted_bcs = bcs;
-  fitted_bcs["solid/wall"] = wall();
-  auto fitted = make_run(rectangle(60, 60, 0.0, 0.0, 1.0, 1.0), Mesh::from_elements(generate::o_grid(og)), 0.05,
+  fitted_bcs["child/wall"] = wall();
+  auto fitted = make_overset_run(rectangle(60, 60, 0.0, 0.0, 1.0, 1.0), Mesh::from_elements(generate::o_grid(og)), 0.05,
                          model, fitted_bcs, Vec3::Zero());
   EXPECT_TRUE(fitted->solver->solve_steady(fitted->state).converged);
   generate::DiscParams dp;
   dp.centre = og.centre;
   dp.radius = og.radius;
   dp.n_around = 64;
-  auto ib = make_run(rectangle(60, 60, 0.0, 0.0, 1.0, 1.0), Mesh::from_elements(generate::disc(dp)), 0.0, model,
+  auto ib = make_overset_run(rectangle(60, 60, 0.0, 0.0, 1.0, 1.0), Mesh::from_elements(generate::disc(dp)), 0.0, model,
                      bcs, Vec3::Zero());
   EXPECT_TRUE(ib->solver->solve_steady(ib->state).converged);
 
   const Mesh& fm = fitted->join.mesh;
   const PatchForces f_fitted = patch_forces(fm, fitted->solver->geometry(), model.fluid, fitted->state,
-                                            fm.find_patch("solid/wall"), og.centre);
+                                            fm.find_patch("child/wall"), og.centre);
   const PatchForces f_ib = ib->solver->immersed_forces(ib->state, ib->all_immersed(), og.centre);
   const double rel = std::abs(f_ib.total().x() - f_fitted.total().x()) / std::abs(f_fitted.total().x());
   std::cout << "cavity cylinder drag: body-fitted " << f_fitted.total().x() << ", immersed "

@@ -24,47 +24,6 @@ using namespace flapsim::cfd::fvm;
 using namespace flapsim::cfd::fvm::testing;
 using mesh::Index;
 
-// A background and one child block, joined, with their solver.
-struct OversetFlow {
-  std::unique_ptr<overset::OversetGrid> grid;
-  mesh::MeshUnion join;
-  std::unique_ptr<FlowSolver> solver;
-  FlowState state;
-  overset::Assembly assembly;
-  std::vector<Vec3> reference;  // the child's reference nodes
-
-  void assemble() {
-    grid->assemble({}, assembly);
-    solver->set_overset(make_overset_coupling(assembly, join.cell_offsets), state);
-  }
-};
-
-// Child block: patch "outer" all round (plus "wall" if it has one).
-std::unique_ptr<OversetFlow> make_overset(Mesh background, Mesh child, double transition, FlowModel model,
-                                          const std::map<std::string, BoundaryCondition>& bcs,
-                                          const Vec3& initial) {
-  auto o = std::make_unique<OversetFlow>();
-  background.set_name("bg");
-  child.set_name("child");
-  o->reference = child.points();
-  overset::BlockSpec child_spec;
-  child_spec.parent = 0;
-  child_spec.cut.outer_patch = "outer";
-  child_spec.cut.wall_patch = child.find_patch("wall") >= 0 ? "wall" : "";
-  child_spec.cut.transition_width = transition;
-  const Mesh* blocks[] = {&background, &child};
-  o->join = mesh::mesh_union(blocks);
-  o->grid = std::make_unique<overset::OversetGrid>(std::vector<Mesh>{background, child},
-                                                   std::vector<overset::BlockSpec>{{}, child_spec});
-  std::map<std::string, BoundaryCondition> all = bcs;
-  all["child/outer"] = {BcType::overset, {}, 0.0, "overset"};
-  model.boundaries = conditions(o->join.mesh, all);
-  o->solver = std::make_unique<FlowSolver>(o->join.mesh, model);
-  o->state = o->solver->initial_state(initial, 0.0);
-  o->assemble();
-  return o;
-}
-
 // Structured rectangle whose four sides form one patch "outer".
 Mesh patch_block(int n, double half, double angle, const Vec3& centre) {
   const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
@@ -96,7 +55,7 @@ double overset_cavity_difference(bool loose) {
   FlowState st1 = s1.initial_state(Vec3::Zero(), 0.0);
   EXPECT_TRUE(s1.solve_steady(st1).converged);
   // The same background with a finer patch, rotated, over its middle.
-  auto o = make_overset(rectangle(40, 40, 0.0, 0.0, 1.0, 1.0), patch_block(30, 0.2, 0.3, Vec3(0.5, 0.55, 0)),
+  auto o = make_overset_run(rectangle(40, 40, 0.0, 0.0, 1.0, 1.0), patch_block(30, 0.2, 0.3, Vec3(0.5, 0.55, 0)),
                         0.08, cavity_model(loose), {{"bg/jmax", wall(lid)}}, Vec3::Zero());
   const IterationReport r = o->solver->solve_steady(o->state);
   EXPECT_TRUE(r.converged) << r.outer_iterations;
@@ -134,7 +93,7 @@ double overset_free_stream_error(bool loose) {
   model.coupling.first_step_outer_iterations = 5;
   model.coupling.loose_overset_coupling = loose;
   tight_linear_solvers(model);
-  auto o = make_overset(rectangle(40, 24, 0.0, 0.0, 2.0, 1.2), patch_block(16, 0.25, 0.0, Vec3(0.8, 0.6, 0)),
+  auto o = make_overset_run(rectangle(40, 24, 0.0, 0.0, 2.0, 1.2), patch_block(16, 0.25, 0.0, Vec3(0.8, 0.6, 0)),
                         0.05, model,
                         {{"bg/imin", uniform_inlet(u_inf)}, {"bg/jmin", uniform_inlet(u_inf)},
                          {"bg/jmax", uniform_inlet(u_inf)}, {"bg/imax", outlet()}},
@@ -178,7 +137,7 @@ namespace {
 
 // Pressure roughness at the overset interface: over the active cells next to a fringe cell,
 // the largest |p_c - mean of its computed neighbours|, relative to the pressure range.
-double interface_spike(const OversetFlow& o) {
+double interface_spike(const OversetRun& o) {
   const Mesh& m = o.join.mesh;
   const auto& cp = o.solver->overset();
   const auto& p = o.state.pressure;
@@ -217,7 +176,7 @@ double cylinder_spike(bool loose, double dt) {
   model.coupling.tolerance = 1e-8;
   tight_linear_solvers(model);
   const Vec3 u_in(0.01, 0.0, 0.0);
-  auto o = make_overset(rectangle(48, 32, -0.6, -0.4, 0.9, 0.4), Mesh::from_elements(generate::o_grid(og)), 0.06,
+  auto o = make_overset_run(rectangle(48, 32, -0.6, -0.4, 0.9, 0.4), Mesh::from_elements(generate::o_grid(og)), 0.06,
                         model,
                         {{"bg/imin", uniform_inlet(u_in)}, {"bg/imax", outlet()},
                          {"bg/jmin", {BcType::symmetry, {}, 0.0, ""}}, {"bg/jmax", {BcType::symmetry, {}, 0.0, ""}},
