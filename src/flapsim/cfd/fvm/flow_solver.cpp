@@ -373,15 +373,7 @@ void FlowSolver::gradient(std::span<const double> phi, std::span<const double> b
   const FvGeometry& g = geometry_;
   if (model_.discretisation.gradient == GradientScheme::least_squares) {
     least_squares_gradient(m, g, phi, boundary, grad);
-    // The hidden neighbour's value is replaced by the ghost value whose linear profile from
-    // the cell meets the face value at the face (the gradient is linear in the data).
-    for (std::size_t i = 0; i < immersed.size(); ++i) {
-      const ImmersedFace& ib = immersed_[i];
-      const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
-      const double dn = d.dot(ib.area_vector) / ib.area_vector.norm();
-      const double ghost = phi[ib.cell] + (immersed[i] - phi[ib.cell]) * dn / ib.distance;
-      grad[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((ghost - phi[ib.hidden]) / d.squaredNorm()));
-    }
+    correct_immersed_gradient(phi, immersed, {}, false, grad);
     return;
   }
   // The high-order face values of the Gauss gradient use the previous iteration's gradient
@@ -389,12 +381,32 @@ void FlowSolver::gradient(std::span<const double> phi, std::span<const double> b
   const bool high_order = model_.coupling.high_order_face_interpolation;
   previous.swap(grad);
   gauss_gradient(m, g, phi, boundary, previous, high_order, grad);
-  // Immersed faces: the face value in place of the interpolation with the hidden cell.
-  for (std::size_t i = 0; i < immersed.size(); ++i) {
+  correct_immersed_gradient(phi, immersed, previous, high_order, grad);
+}
+
+void FlowSolver::correct_immersed_gradient(std::span<const double> phi, std::span<const double> face_values,
+                                           std::span<const Vec3> previous, bool high_order,
+                                           std::vector<Vec3>& grad) const {
+  const mesh::Mesh& m = mesh_;
+  const FvGeometry& g = geometry_;
+  const bool lsq = model_.discretisation.gradient == GradientScheme::least_squares;
+  for (std::size_t i = 0; i < face_values.size(); ++i) {
     const ImmersedFace& ib = immersed_[i];
-    const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
-    const double interpolated = face_value(g, ib.face, phi[o], phi[n], previous[o], previous[n], high_order);
-    grad[ib.cell] += (immersed[i] - interpolated) / m.cell_volume(ib.cell) * ib.area_vector;
+    if (lsq) {
+      // The hidden neighbour's value is replaced by the ghost value whose linear profile from
+      // the cell meets the face value at the face (the gradient is linear in the data).
+      const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
+      const double dn = d.dot(ib.area_vector) / ib.area_vector.norm();
+      const double ghost = phi[ib.cell] + (face_values[i] - phi[ib.cell]) * dn / ib.distance;
+      grad[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((ghost - phi[ib.hidden]) / d.squaredNorm()));
+    } else {
+      // Gauss: the face value in place of the interpolation with the hidden cell.
+      const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
+      const double interpolated = high_order
+                                      ? face_value(g, ib.face, phi[o], phi[n], previous[o], previous[n], true)
+                                      : 0.5 * (phi[o] + phi[n]);
+      grad[ib.cell] += (face_values[i] - interpolated) / m.cell_volume(ib.cell) * ib.area_vector;
+    }
   }
 }
 
@@ -698,15 +710,8 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     else
       gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
     // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
-    for (const ImmersedFace& ib : immersed_) {
-      const Index o = m.face_owner(ib.face), n = m.face_neighbour(ib.face);
-      if (disc.gradient == GradientScheme::least_squares) {
-        const Vec3 d = m.cell_centroid(ib.hidden) - m.cell_centroid(ib.cell);
-        w.grad_pc[ib.cell] += g.lsq_inverse[ib.cell] * (d * ((pc[ib.cell] - pc[ib.hidden]) / d.squaredNorm()));
-      } else {
-        w.grad_pc[ib.cell] += (pc[ib.cell] - 0.5 * (pc[o] + pc[n])) / m.cell_volume(ib.cell) * ib.area_vector;
-      }
-    }
+    for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_pc[i] = pc[immersed_[i].cell];
+    correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
   }
   for (Index c = 0; c < nc; ++c) {
     if (!coupling_.empty() && !coupling_.active(c)) continue;

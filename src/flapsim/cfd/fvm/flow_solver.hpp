@@ -132,6 +132,12 @@ class FlowSolver {
   /// Pressure at the immersed faces (zero normal gradient, extrapolated like a wall's), also
   /// given to the hidden cells behind them.
   void update_immersed_values(FlowState& state, std::vector<double>& pressure) const;
+  /// Replaces, in a cell gradient just computed, each immersed face's contribution of the hidden
+  /// cell by `face_values` (one per immersed face, or none); `previous` and `high_order` as the
+  /// Gauss gradient used them.
+  void correct_immersed_gradient(std::span<const double> phi, std::span<const double> face_values,
+                                 std::span<const Vec3> previous, bool high_order,
+                                 std::vector<Vec3>& grad) const;
 
   /// Fringe values from their donors (cell values or gradients).
   template <class T>
