@@ -601,6 +601,67 @@ def flow_plots(run_dir, out_dir):
     yield save(flow_field_figure(blocks, last), out_dir / "flow.png")
 
 
+def section_figure(series, results, window):
+    """A coupled section run (flapsim fsi): angles, fluid loads, hinge moment, power."""
+    t = series["t[s]"]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    axes[0].plot(t, np.degrees(series["theta[rad]"]), label="pitch theta")
+    if np.any(series["phi[rad]"]):
+        axes[0].plot(t, np.degrees(series["phi[rad]"]), label="flap phi (stroke)")
+    axes[0].set_ylabel("angle [deg]")
+    axes[1].plot(t, series["lift[N/m]"], label="lift")
+    axes[1].plot(t, series["drag[N/m]"], label="drag")
+    axes[1].set_ylabel("force [N/m]")
+    axes[2].plot(t, series["tau_hinge[N*m/m]"], label="fluid moment about the hinge")
+    if np.any(series["tau_actuator[N*m/m]"]):
+        axes[2].plot(t, series["tau_actuator[N*m/m]"], label="pitch actuator")
+    axes[2].set_ylabel("moment [N*m/m]")
+    axes[3].plot(t, series["power[W/m]"], label="drive power")
+    axes[3].set_ylabel("power [W/m]")
+    axes[3].set_xlabel("t [s]")
+    for ax, key in zip(axes, (None, "mean_lift[N/m]", None, "mean_power[W/m]")):
+        if window is not None:
+            ax.axvspan(window[0], window[1], color="0.92", zorder=0)
+        if key is not None and key in results:
+            ax.axhline(results[key], color="k", ls="--", lw=0.8, label=f"cycle mean {results[key]:.4g}")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle("wing section coupled to the flow (per unit span)")
+    fig.tight_layout()
+    return fig
+
+
+def coupling_figure(series):
+    t = series["t[s]"]
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, series["subiterations[1]"], ".", ms=3)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("flow steps per time step")
+    ax.set_title("coupling sub-iterations")
+    fig.tight_layout()
+    return fig
+
+
+def fsi_plots(run_dir, out_dir):
+    series = read_timeseries(run_dir / "timeseries.csv")
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        results = summary.get("results", {})
+    except (OSError, ValueError) as e:
+        raise PlotError(f"{run_dir / 'summary.json'}: {e}") from e
+    window = results.get("averaging_window[s]")
+    yield save(section_figure(series, results, window), out_dir / "section.png")
+    if np.any(series["subiterations[1]"] > 1):
+        yield save(coupling_figure(series), out_dir / "coupling.png")
+    yield save(residuals_figure(run_dir / "residuals.csv"), out_dir / "residuals.png")
+    names = sorted(p.stem for p in run_dir.glob("*.pvd"))
+    if names:
+        blocks = [(n, read_pvd(run_dir / f"{n}.pvd")) for n in names]
+        last = min(len(e) for _, e in blocks) - 1
+        if last >= 0:
+            yield save(flow_field_figure(blocks, last), out_dir / "flow.png")
+
+
 def save(fig, path):
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -614,6 +675,10 @@ def make_plots(run_dir, out_dir):
     if (run_dir / "assembly.csv").is_file():
         out_dir.mkdir(parents=True, exist_ok=True)
         yield from overset_plots(run_dir, out_dir)
+        return
+    if (run_dir / "residuals.csv").is_file() and timeseries_csv.is_file():
+        out_dir.mkdir(parents=True, exist_ok=True)
+        yield from fsi_plots(run_dir, out_dir)
         return
     if (run_dir / "residuals.csv").is_file():
         out_dir.mkdir(parents=True, exist_ok=True)

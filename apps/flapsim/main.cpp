@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <string>
 
 #include "cli_common.hpp"
 #include "flapsim/core/error.hpp"
@@ -14,7 +15,7 @@ int main(int argc, char** argv) {
   logger->set_pattern("flapsim: %^%l%$: %v");
   spdlog::set_default_logger(logger);
 
-  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics; meshes and overset grids for the CFD tier)"};
+  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics; meshes, overset grids and flow for the CFD tier; sections coupled to the flow)"};
   app.set_version_flag("--version", flapsim::io::version());
   app.require_subcommand(1);
   flapsim::cli::register_wing(app);
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   flapsim::cli::register_plot(app);
   flapsim::cli::register_mesh(app);
   flapsim::cli::register_cfd(app);
+  flapsim::cli::register_fsi(app);
   // --quiet lowers the log level before any callback runs.
   app.parse_complete_callback([&app] {
     // The selected subcommand chain (e.g. mesh -> assemble): any level's --quiet counts.
@@ -41,8 +43,9 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: wing, mav, sweep, plot, mesh)\n",
-                 argv[1]);
+    std::string names;
+    for (const auto* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: %s)\n", argv[1], names.c_str());
     return 1;
   }
   try {

@@ -59,6 +59,8 @@ add_library(flapsim_cfd
   fvm/analytic.cpp
   fvm/overset_coupling.cpp
   flow_case.cpp
+  flow_simulation.cpp
+  io/flow_fields.cpp
   io/flow_run.cpp
 )
 # Inlet and wall-velocity expressions of x, y, z, t in case files.

@@ -137,6 +137,34 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
 
 FlowSolver::~FlowSolver() = default;
 
+FlowSolver::Memory FlowSolver::memory() const {
+  const Work& w = *work_;
+  Memory m{geometry_, {w.grad_u[0], w.grad_u[1], w.grad_u[2]}, w.grad_p, w.grad_pc,
+           w.relaxation_memory, w.iface_velocity_flux, w.pc, w.x};
+  return m;
+}
+
+void FlowSolver::restart_linear_setup() {
+  if (work_->momentum_solver) work_->momentum_solver->restart_setup();
+  if (work_->pressure_solver) work_->pressure_solver->restart_setup();
+}
+
+void FlowSolver::restore(const Memory& m) {
+  if (m.geometry.area.size() != geometry_.area.size() || m.grad_p.size() != work_->grad_p.size())
+    throw ConfigError(fmt::format("flow solver: a saved memory of {} cells for a mesh of {}",
+                                  m.grad_p.size(), work_->grad_p.size()));
+  Work& w = *work_;
+  geometry_ = m.geometry;
+  for (int k = 0; k < 3; ++k) w.grad_u[k] = m.grad_u[k];
+  w.grad_p = m.grad_p;
+  w.grad_pc = m.grad_pc;
+  w.relaxation_memory = m.relaxation_memory;
+  w.iface_velocity_flux = m.iface_velocity_flux;
+  w.pc = m.pc;
+  w.x = m.x;
+  restart_linear_setup();
+}
+
 void FlowSolver::require_coupling() const {
   if (has_overset_patch_ && coupling_.empty())
     throw ConfigError(fmt::format("mesh '{}': overset boundaries need an overset coupling "

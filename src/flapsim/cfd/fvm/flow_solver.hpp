@@ -106,6 +106,26 @@ class FlowSolver {
   PatchForces immersed_forces(const FlowState& state, std::span<const std::size_t> faces,
                               const Vec3& point) const;
 
+  /// What the solver carries from one step to the next besides the FlowState: the geometry of
+  /// the current grid, the lagged gradients of the non-orthogonal and high-order corrections,
+  /// the interpolation faces' relaxation memory and the linear solvers' last solutions (initial
+  /// guesses). Saved with the state for coupling sub-iterations and restarts.
+  struct Memory {
+    FvGeometry geometry;
+    std::vector<Vec3> grad_u[3], grad_p, grad_pc;
+    std::vector<double> relaxation_memory, iface_velocity_flux;
+    Eigen::VectorXd pc, x;
+  };
+  Memory memory() const;
+  /// Returns to a saved memory. The mesh (and the overset coupling, set_overset()) must be
+  /// back at the saved placement first; ConfigError for a memory of another mesh.
+  void restore(const Memory& memory);
+  /// The linear solvers build their preconditioners anew at their next solve (after a save or a
+  /// restore, so that both continue alike).
+  void restart_linear_setup();
+  /// The solids' velocity at the immersed faces (set_immersed_velocity()).
+  const std::vector<Vec3>& immersed_velocity() const { return immersed_velocity_; }
+
   /// Pressure gradient of the current state (Gauss or least squares, as the model says).
   std::vector<Vec3> pressure_gradient(const FlowState& state) const;
   /// Velocity gradient (row k: grad u_k) per cell.

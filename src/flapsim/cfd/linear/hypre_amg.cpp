@@ -209,6 +209,8 @@ HypreSolver::HypreSolver(const LinearSolverSettings& settings)
 
 HypreSolver::~HypreSolver() = default;
 
+void HypreSolver::restart_setup() { impl_->solves_on_setup = 0; }
+
 std::string HypreSolver::name() const {
   if (settings_.method == Method::amg) return "boomeramg";
   return fmt::format("{}+boomeramg", to_string(settings_.method));

@@ -32,6 +32,7 @@ class HypreSolver final : public LinearSolver {
 
   SolveStats solve(const CsrMatrix& a, const Vector& b, Vector& x) override;
   std::string name() const override;
+  void restart_setup() override;
 
  private:
   struct Impl;

@@ -58,6 +58,10 @@ class LinearSolver {
   virtual SolveStats solve(const CsrMatrix& a, const Vector& b, Vector& x) = 0;
   /// e.g. "bicgstab+ilu0", "boomeramg", for logs and summaries.
   virtual std::string name() const = 0;
+  /// The next solve builds its preconditioner anew, as the first solve does (a solver that keeps
+  /// one across solves, hypre with setup_reuse > 1): a saved and restored flow then repeats the
+  /// same solves exactly.
+  virtual void restart_setup() {}
 };
 
 /// The backend for the settings. Throws ConfigError for a combination that does not exist

@@ -1,0 +1,360 @@
+#include "flapsim/cfd/flow_simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "flapsim/cfd/mesh/motion.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::cfd {
+
+using mesh::Index;
+using mesh::Vec3;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool prescribed_moving(const OversetBlockInput& b) {
+  return !b.motion.is_static() || static_cast<bool>(b.deformation);
+}
+
+}  // namespace
+
+Loads express_in(const Loads& l, const mesh::Mat3& R_b0) {
+  return Loads{R_b0 * l.pressure, R_b0 * l.viscous, R_b0 * l.moment};
+}
+
+// The parts that need stable addresses: block meshes, their union (the solver holds a reference
+// to it), the overset grid and its assembly, and the solver.
+struct FlowSimulation::Impl {
+  std::vector<mesh::Mesh> meshes;
+  std::vector<std::vector<Vec3>> reference;
+  mesh::MeshUnion join;
+  std::unique_ptr<overset::OversetGrid> grid;
+  overset::Assembly assembly;
+  std::unique_ptr<fvm::FlowSolver> solver;
+};
+
+FlowSimulation::FlowSimulation(const FlowCase& c, const std::vector<std::string>& driven,
+                               std::span<const BlockPose> initial)
+    : case_(c), impl_(std::make_unique<Impl>()) {
+  const std::size_t n = case_.blocks.size();
+  if (n == 0) throw ConfigError(fmt::format("{}: no blocks", case_.file));
+  driven_.assign(n, false);
+  for (const auto& name : driven) {
+    const int b = find_block(name);
+    const auto& in = case_.blocks[static_cast<std::size_t>(b)];
+    if (in.deformation)
+      throw ConfigError(fmt::format("{}: block '{}' deforms and cannot also be driven by the dynamics", case_.file, name));
+    if (!in.motion.is_static())
+      throw ConfigError(fmt::format("{}: block '{}' has a prescribed motion and cannot also be driven by the dynamics "
+                                    "(remove its 'motion')", case_.file, name));
+    if (b == 0 && n > 1)
+      throw ConfigError(fmt::format("{}: block '{}' is the background of an overset case; drive a child block",
+                                    case_.file, name));
+    driven_[static_cast<std::size_t>(b)] = true;
+  }
+  for (std::size_t b = 0; b < n; ++b) moving_ = moving_ || driven_[b] || prescribed_moving(case_.blocks[b]);
+  if (steady() && moving_) throw ConfigError(fmt::format("{}: a steady case cannot have moving blocks", case_.file));
+
+  Impl& im = *impl_;
+  for (auto& b : case_.blocks) {
+    im.reference.push_back(b.mesh.points());
+    im.meshes.push_back(std::move(b.mesh));  // the case keeps no second copy
+    b.mesh = mesh::Mesh{};
+  }
+  if (n > 1) {
+    std::vector<mesh::Mesh> copies = im.meshes;
+    std::vector<overset::BlockSpec> specs;
+    for (const auto& b : case_.blocks) specs.push_back(b.spec);
+    im.grid = std::make_unique<overset::OversetGrid>(std::move(copies), std::move(specs));
+  }
+  poses_.assign(n, mesh::RigidPose{});
+  for (const auto& bp : initial) {
+    if (bp.block < 0 || bp.block >= n_blocks() || !driven_[static_cast<std::size_t>(bp.block)])
+      throw ConfigError(fmt::format("{}: an initial pose for block {}, which is not driven", case_.file, bp.block));
+    poses_[static_cast<std::size_t>(bp.block)] = bp.pose;
+  }
+  place_blocks(case_.start_time, {});
+  {
+    std::vector<const mesh::Mesh*> ptrs;
+    for (const auto& m : im.meshes) ptrs.push_back(&m);
+    im.join = mesh::mesh_union(ptrs);
+  }
+  const mesh::Mesh& m = im.join.mesh;
+  fvm::FlowModel model = case_.model;
+  // Conditions of the union's patches ("block/patch"), looked up by name.
+  model.boundaries.assign(m.patches().size(), fvm::BoundaryCondition{});
+  for (std::size_t b = 0; b < n; ++b) {
+    const auto& patches = im.meshes[b].patches();
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+      const Index u = m.find_patch(mesh::union_patch_name(case_.blocks[b].name, patches[i].name));
+      if (u < 0) {
+        if (patches[i].size == 0) continue;
+        throw MeshError(fmt::format("{}: patch '{}' of block '{}' is missing from the joined mesh",
+                                    case_.file, patches[i].name, case_.blocks[b].name));
+      }
+      model.boundaries[static_cast<std::size_t>(u)] = case_.block_boundaries[b][i];
+    }
+  }
+  case_.model = model;
+  im.solver = std::make_unique<fvm::FlowSolver>(m, std::move(model));
+  state_ = im.solver->initial_state(case_.initial_velocity, case_.initial_pressure, case_.start_time);
+  for (std::size_t b = 0; b < n; ++b)
+    if (case_.blocks[b].spec.immersed) immersed_blocks_.push_back(static_cast<int>(b));
+  assemble(poses_, 0.0);
+}
+
+FlowSimulation::~FlowSimulation() = default;
+
+const mesh::Mesh& FlowSimulation::mesh() const { return impl_->join.mesh; }
+const mesh::MeshUnion& FlowSimulation::blocks_union() const { return impl_->join; }
+const mesh::Mesh& FlowSimulation::block_mesh(int b) const { return impl_->meshes[static_cast<std::size_t>(b)]; }
+const fvm::FlowSolver& FlowSimulation::solver() const { return *impl_->solver; }
+bool FlowSimulation::steady() const { return case_.model.discretisation.time == fvm::TimeScheme::steady; }
+
+int FlowSimulation::find_block(const std::string& name) const {
+  std::string names;
+  for (std::size_t b = 0; b < case_.blocks.size(); ++b) {
+    if (case_.blocks[b].name == name) return static_cast<int>(b);
+    names += (b ? ", " : "") + case_.blocks[b].name;
+  }
+  throw ConfigError(fmt::format("{}: no block '{}' (blocks: {})", case_.file, name, names));
+}
+
+std::size_t FlowSimulation::mesh_memory_bytes() const {
+  std::size_t bytes = impl_->join.mesh.memory_bytes();
+  for (const auto& bm : impl_->meshes) bytes += bm.memory_bytes();
+  if (impl_->grid) bytes += impl_->grid->memory_bytes() + impl_->assembly.memory_bytes();
+  return bytes;
+}
+
+// Places every block at time t: driven blocks at their given pose, the others at their
+// prescribed placement (and deformation). The block meshes and the overset grid follow.
+void FlowSimulation::place_blocks(double t, std::span<const BlockPose> given) {
+  Impl& im = *impl_;
+  std::vector<bool> seen(case_.blocks.size(), false);
+  for (const auto& bp : given) {
+    if (bp.block < 0 || bp.block >= n_blocks() || !driven_[static_cast<std::size_t>(bp.block)])
+      throw ConfigError(fmt::format("{}: a pose for block {}, which the dynamics do not drive", case_.file, bp.block));
+    seen[static_cast<std::size_t>(bp.block)] = true;
+  }
+  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+    const auto& in = case_.blocks[b];
+    if (driven_[b] && t > case_.start_time && !seen[b])
+      throw ConfigError(fmt::format("{}: no pose at t = {} s for block '{}', which the dynamics drive",
+                                    case_.file, t, in.name));
+    if (!driven_[b] && !prescribed_moving(in)) continue;
+    mesh::RigidPose pose = in.motion.pose(t);
+    if (driven_[b]) {
+      pose = poses_[b];
+      for (const auto& bp : given)
+        if (bp.block == static_cast<int>(b)) pose = bp.pose;
+    }
+    std::vector<Vec3> pts = mesh::moved_points(im.reference[b], pose, in.deformation, t);
+    im.meshes[b].move_points(pts);
+    if (im.grid) {
+      if (in.deformation) im.grid->deform(static_cast<int>(b), std::move(pts));
+      else im.grid->set_pose(static_cast<int>(b), pose);
+    }
+    poses_[b] = pose;
+  }
+}
+
+// Immersed solids: which solid each immersed face belongs to (the one whose bounding box holds
+// the hidden cell's centroid; the nearest solid cell where boxes overlap), and its velocity there
+// from the rigid placements at the step's two times.
+void FlowSimulation::update_immersed(const std::vector<mesh::RigidPose>& old_poses, double dt) {
+  Impl& im = *impl_;
+  const mesh::Mesh& m = im.join.mesh;
+  const auto& faces = im.solver->immersed_faces();
+  immersed_owner_.assign(faces.size(), -1);
+  if (immersed_blocks_.empty()) return;
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  for (int b : immersed_blocks_) {
+    Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+    for (const Vec3& x : im.meshes[static_cast<std::size_t>(b)].points()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+    const Vec3 pad = Vec3::Constant(1e-9 * (hi - lo).norm());
+    boxes.emplace_back(lo - pad, hi + pad);
+  }
+  std::vector<Vec3> velocity(faces.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Vec3& x = m.cell_centroid(faces[i].hidden);
+    int owner = -1, inside = 0;
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+      if ((x.array() >= boxes[k].first.array()).all() && (x.array() <= boxes[k].second.array()).all()) {
+        owner = immersed_blocks_[k];
+        ++inside;
+      }
+    if (inside != 1) {
+      double best = INFINITY;
+      for (int b : immersed_blocks_) {
+        const Index off = im.join.cell_offsets[static_cast<std::size_t>(b)];
+        for (Index cell = 0; cell < im.meshes[static_cast<std::size_t>(b)].n_cells(); ++cell) {
+          const double d = (m.cell_centroid(off + cell) - x).squaredNorm();
+          if (d < best) best = d, owner = b;
+        }
+      }
+    }
+    immersed_owner_[i] = owner;
+    const auto o = static_cast<std::size_t>(owner);
+    if (dt > 0.0 && (driven_[o] || !case_.blocks[o].motion.is_static())) {
+      const Vec3& xf = m.face_centroid(faces[i].face);
+      velocity[i] = (xf - old_poses[o].apply(poses_[o].inverse(xf))) / dt;
+    }
+  }
+  im.solver->set_immersed_velocity(std::move(velocity));
+}
+
+void FlowSimulation::assemble(const std::vector<mesh::RigidPose>& old_poses, double dt) {
+  Impl& im = *impl_;
+  if (!im.grid) return;
+  im.grid->assemble(case_.assembly, im.assembly);
+  im.solver->set_overset(fvm::make_overset_coupling(im.assembly, im.join.cell_offsets), state_);
+  update_immersed(old_poses, dt);
+}
+
+StepReport FlowSimulation::advance(double t_new, std::span<const BlockPose> poses) {
+  return advance(t_new, t_new - state_.time, poses);
+}
+
+StepReport FlowSimulation::advance(double t_new, double dt, std::span<const BlockPose> poses) {
+  if (!(dt > 0.0) || !(t_new > state_.time))
+    throw ConfigError(fmt::format("{}: advance to t = {} s from t = {} s: time must increase", case_.file, t_new,
+                                  state_.time));
+  if (std::abs(t_new - state_.time - dt) > 1e-9 * dt)
+    throw ConfigError(fmt::format("{}: advance to t = {} s from t = {} s with a step of {} s", case_.file, t_new,
+                                  state_.time, dt));
+  StepReport r;
+  Impl& im = *impl_;
+  fvm::GridMotion motion;
+  if (moving_) {
+    const auto t0 = Clock::now();
+    const std::vector<mesh::RigidPose> old_poses = poses_;
+    const auto old_block_points = [&] {
+      std::vector<std::vector<Vec3>> p;
+      for (const auto& bm : im.meshes) p.push_back(bm.points());
+      return p;
+    }();
+    try {
+      place_blocks(t_new, poses);
+      std::vector<Vec3> all;
+      for (const auto& bm : im.meshes) all.insert(all.end(), bm.points().begin(), bm.points().end());
+      motion = fvm::move_mesh(im.join.mesh, std::move(all), dt);
+    } catch (...) {
+      // The union refused the motion (an inverted cell): the blocks go back where they were.
+      for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+        im.meshes[b].move_points(old_block_points[b]);
+        if (im.grid) {
+          if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), old_block_points[b]);
+          else im.grid->set_pose(static_cast<int>(b), old_poses[b]);
+        }
+      }
+      poses_ = old_poses;
+      throw;
+    }
+    assemble(old_poses, dt);
+    r.motion_assembly_seconds = seconds_since(t0);
+  } else if (!poses.empty()) {
+    throw ConfigError(fmt::format("{}: poses given for a simulation without driven blocks", case_.file));
+  }
+  const auto t1 = Clock::now();
+  r.flow = im.solver->advance(state_, dt, moving_ ? &motion : nullptr);
+  r.flow_seconds = seconds_since(t1);
+  return r;
+}
+
+fvm::IterationReport FlowSimulation::solve_steady(const std::function<void(const fvm::IterationReport&)>& progress) {
+  return impl_->solver->solve_steady(state_, progress);
+}
+
+Loads FlowSimulation::loads(const std::string& part, const Vec3& point_0) const {
+  const Impl& im = *impl_;
+  for (int b : immersed_blocks_)
+    if (case_.blocks[static_cast<std::size_t>(b)].name == part ||
+        part.rfind(case_.blocks[static_cast<std::size_t>(b)].name + "/", 0) == 0) {
+      // An immersed solid: the force through the faces of the hole it cuts.
+      std::vector<std::size_t> faces;
+      for (std::size_t i = 0; i < immersed_owner_.size(); ++i)
+        if (immersed_owner_[i] == b) faces.push_back(i);
+      return im.solver->immersed_forces(state_, faces, point_0);
+    }
+  const Index patch = im.join.mesh.find_patch(part);
+  if (patch < 0) throw ConfigError(fmt::format("{}: loads on '{}': no such patch or immersed block", case_.file, part));
+  return fvm::patch_forces(im.join.mesh, im.solver->geometry(), case_.model.fluid, state_, patch, point_0);
+}
+
+Loads FlowSimulation::loads(std::span<const std::string> body, const Vec3& point_0) const {
+  Loads sum;
+  for (const auto& part : body) {
+    const Loads l = loads(part, point_0);
+    sum.pressure += l.pressure;
+    sum.viscous += l.viscous;
+    sum.moment += l.moment;
+  }
+  return sum;
+}
+
+double FlowSimulation::pressure_at(const Vec3& x) const {
+  const mesh::Mesh& m = impl_->join.mesh;
+  const auto grad_p = impl_->solver->pressure_gradient(state_);
+  const auto& cp = impl_->solver->overset();
+  Index best = -1;
+  double d_best = INFINITY;
+  for (Index cell = 0; cell < m.n_cells(); ++cell) {
+    if (!cp.empty() && cp.hidden(cell)) continue;
+    const double d = (m.cell_centroid(cell) - x).squaredNorm();
+    if (d < d_best) d_best = d, best = cell;
+  }
+  return state_.pressure[best] + grad_p[best].dot(x - m.cell_centroid(best));
+}
+
+FlowSimulation::Snapshot FlowSimulation::save() {
+  Impl& im = *impl_;
+  im.solver->restart_linear_setup();
+  Snapshot s;
+  s.state = state_;
+  s.memory = im.solver->memory();
+  for (const auto& bm : im.meshes) s.block_points.push_back(bm.points());
+  s.poses = poses_;
+  s.assembly = im.assembly;
+  s.coupling = im.solver->overset();
+  s.immersed_velocity = im.solver->immersed_velocity();
+  return s;
+}
+
+void FlowSimulation::restore(const Snapshot& s) {
+  Impl& im = *impl_;
+  if (s.block_points.size() != im.meshes.size() || s.state.velocity.size() != state_.velocity.size())
+    throw ConfigError(fmt::format("{}: a snapshot of another simulation", case_.file));
+  std::vector<Vec3> all;
+  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+    im.meshes[b].move_points(s.block_points[b]);
+    if (im.grid) {
+      if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), s.block_points[b]);
+      else im.grid->set_pose(static_cast<int>(b), s.poses[b]);
+    }
+    all.insert(all.end(), s.block_points[b].begin(), s.block_points[b].end());
+  }
+  if (moving_) im.join.mesh.move_points(std::move(all));
+  poses_ = s.poses;
+  im.assembly = s.assembly;
+  if (!s.coupling.empty()) {
+    fvm::FlowState scratch = s.state;  // set_overset fills uncovered cells; the saved fields win
+    im.solver->set_overset(s.coupling, scratch);
+  }
+  im.solver->restore(s.memory);
+  if (!s.coupling.empty()) {
+    update_immersed(s.poses, 0.0);  // the owners; the velocities are the saved ones
+    im.solver->set_immersed_velocity(s.immersed_velocity);
+  }
+  state_ = s.state;
+}
+
+}  // namespace flapsim::cfd

@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// A flow computation that can be stepped from outside (spec/cfd.md §4-§7; ARCHITECTURE.md §6):
+/// the blocks of a flow case joined into one mesh, their overset assembly, the flow solver and
+/// its state. A client advances it to a new time with the poses of the blocks it drives (the
+/// others follow their prescribed motion), reads the loads on any set of patches about any point,
+/// and saves / restores the whole state (coupling sub-iterations, restarts). `flapsim cfd`
+/// (cfd/io/flow_run) and the fluid-structure coupling (fsi/) are its clients; it writes no file.
+///
+/// Frames: everything is in the inertial frame F0 of the case's coordinates unless a name says
+/// otherwise (`R_b0` maps F0 coordinates to a body frame Fb).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "flapsim/cfd/flow_case.hpp"
+#include "flapsim/cfd/fvm/flow_solver.hpp"
+#include "flapsim/cfd/mesh/mesh_union.hpp"
+
+namespace flapsim::cfd {
+
+/// Fluid loads on a body: force [N] (2D: per unit depth [N/m]), split into pressure and viscous
+/// parts, and the moment about a stated point [N*m] (2D: [N]).
+using Loads = fvm::PatchForces;
+
+/// The same loads in another frame: `R_b0` maps F0 coordinates to the target frame's.
+Loads express_in(const Loads& loads_0, const mesh::Mat3& R_b0);
+
+/// Pose of one block for a step, set by the client (the dynamics) instead of its prescribed
+/// motion. Rigid only: a driven block may not also deform.
+struct BlockPose {
+  int block = -1;
+  mesh::RigidPose pose;
+};
+
+/// Timing and residuals of one advance().
+struct StepReport {
+  fvm::IterationReport flow;
+  double motion_assembly_seconds = 0.0;  ///< moving the grids and the overset assembly
+  double flow_seconds = 0.0;             ///< the flow solver's step
+};
+
+class FlowSimulation {
+ public:
+  /// Everything that changes as the simulation runs: the flow state, the solver's memory between
+  /// steps, the block placements, the overset assembly and the immersed-face velocities.
+  struct Snapshot;
+
+  /// Builds the blocks, their union, the overset grid (several blocks) and the solver, places
+  /// the blocks at the case's start time and assembles them. `driven`: names of blocks whose pose
+  /// the client sets at every advance() (ConfigError for an unknown name, a static background of
+  /// an overset case, or a deforming block); `initial`: their poses at the start time (identity,
+  /// the block as meshed, for those not listed).
+  explicit FlowSimulation(const FlowCase& c, const std::vector<std::string>& driven = {},
+                          std::span<const BlockPose> initial = {});
+  ~FlowSimulation();
+  FlowSimulation(const FlowSimulation&) = delete;
+  FlowSimulation& operator=(const FlowSimulation&) = delete;
+
+  const FlowCase& flow_case() const { return case_; }
+  const mesh::Mesh& mesh() const;   ///< the union of the blocks
+  const mesh::MeshUnion& blocks_union() const;
+  const mesh::Mesh& block_mesh(int b) const;
+  int n_blocks() const { return static_cast<int>(case_.blocks.size()); }
+  /// Index of a block by name (ConfigError listing the blocks if there is none).
+  int find_block(const std::string& name) const;
+  const fvm::FlowSolver& solver() const;
+  const fvm::FlowState& state() const { return state_; }
+  double time() const { return state_.time; }
+  bool steady() const;
+  /// Whether any block moves (prescribed motion, deformation or driven by the client).
+  bool moving() const { return moving_; }
+  const mesh::RigidPose& pose(int block) const { return poses_[static_cast<std::size_t>(block)]; }
+  const std::vector<int>& immersed_blocks() const { return immersed_blocks_; }
+  /// The immersed block each immersed face belongs to (solver().immersed_faces() order).
+  const std::vector<int>& immersed_owner() const { return immersed_owner_; }
+  /// Bytes of the meshes, the overset grid and the assembly (without the solver's).
+  std::size_t mesh_memory_bytes() const;
+
+  /// One time step to t_new: the driven blocks move to the given poses (each driven block needs
+  /// one), the others to their prescribed placement at t_new; the grids are reassembled and the
+  /// flow advanced. Throws MeshError (a cell would invert, the simulation unchanged),
+  /// ConfigError (a pose missing or for a block that is not driven) or SimulationError
+  /// (divergence; the state then holds the last finite iterate).
+  StepReport advance(double t_new, std::span<const BlockPose> poses = {});
+  /// The same with the time scheme's step given: for a client that keeps its own clock
+  /// (t_new = t_0 + n dt), whose t_new - time() differs from dt by round-off. ConfigError if
+  /// they differ by more than 1e-9 dt.
+  StepReport advance(double t_new, double dt, std::span<const BlockPose> poses = {});
+  /// Steady SIMPLE iterations (a steady case only).
+  fvm::IterationReport solve_steady(const std::function<void(const fvm::IterationReport&)>& progress = {});
+
+  /// Loads on a body: the sum over its patches (union names "block/patch") or immersed blocks
+  /// (by block name) of the fluid's force, and its moment about `point_0`.
+  Loads loads(std::span<const std::string> body, const mesh::Vec3& point_0) const;
+  /// Loads on one patch or immersed block.
+  Loads loads(const std::string& part, const mesh::Vec3& point_0) const;
+  /// Pressure at a point: linear reconstruction from the nearest computed (not hidden) cell.
+  double pressure_at(const mesh::Vec3& x_0) const;
+
+  /// The complete state; restore() returns the simulation to it exactly: the steps after a
+  /// restore repeat those after the save to the last bit. (Saving restarts the linear solvers'
+  /// preconditioner reuse, which cannot be copied, so that both continue alike.)
+  Snapshot save();
+  void restore(const Snapshot& s);
+
+ private:
+  struct Impl;
+  FlowCase case_;
+  fvm::FlowState state_;
+  std::vector<mesh::RigidPose> poses_;
+  std::vector<bool> driven_;
+  bool moving_ = false;
+  std::vector<int> immersed_blocks_;
+  std::vector<int> immersed_owner_;
+  std::unique_ptr<Impl> impl_;
+
+  void place_blocks(double t, std::span<const BlockPose> poses);
+  void assemble(const std::vector<mesh::RigidPose>& old_poses, double dt);
+  void update_immersed(const std::vector<mesh::RigidPose>& old_poses, double dt);
+};
+
+struct FlowSimulation::Snapshot {
+  fvm::FlowState state;
+  fvm::FlowSolver::Memory memory;
+  std::vector<std::vector<mesh::Vec3>> block_points;
+  std::vector<mesh::RigidPose> poses;
+  overset::Assembly assembly;
+  fvm::OversetCoupling coupling;
+  std::vector<mesh::Vec3> immersed_velocity;
+};
+
+}  // namespace flapsim::cfd

@@ -1,0 +1,40 @@
+#include "flapsim/cfd/io/flow_fields.hpp"
+
+#include <fmt/format.h>
+
+namespace flapsim::cfd::io {
+
+using mesh::Index;
+
+FlowFieldWriter::FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim) : dir_(dir), sim_(sim) {
+  for (const auto& b : sim.flow_case().blocks) pvd_.emplace_back(dir / fmt::format("{}.pvd", b.name));
+}
+
+void FlowFieldWriter::write(long index, double series_value) {
+  const fvm::FlowState& state = sim_.state();
+  const auto grad = sim_.solver().velocity_gradient(state);
+  const auto& cp = sim_.solver().overset();
+  for (int b = 0; b < sim_.n_blocks(); ++b) {
+    const mesh::Mesh& bm = sim_.block_mesh(b);
+    const Index off = sim_.blocks_union().cell_offsets[static_cast<std::size_t>(b)];
+    CellField u{"velocity", 3, {}}, p{"pressure", 1, {}}, w{"vorticity", 3, {}}, st{"status", 1, {}};
+    for (Index cell = 0; cell < bm.n_cells(); ++cell) {
+      const Index g = off + cell;
+      for (int k = 0; k < 3; ++k) u.values.push_back(state.velocity[g][k]);
+      p.values.push_back(state.pressure[g]);
+      const auto& gr = grad[g];  // row k: grad u_k
+      w.values.push_back(gr(2, 1) - gr(1, 2));
+      w.values.push_back(gr(0, 2) - gr(2, 0));
+      w.values.push_back(gr(1, 0) - gr(0, 1));
+      st.values.push_back(cp.empty() ? 1.0 : static_cast<double>(cp.status[g]));
+    }
+    const std::string name =
+        fmt::format("fields/{}_{:06d}.vtu", sim_.flow_case().blocks[static_cast<std::size_t>(b)].name, index);
+    const CellField fields[] = {u, p, w, st};
+    write_vtu(dir_ / name, bm, fields);
+    pvd_[static_cast<std::size_t>(b)].add(series_value, name);
+  }
+  ++written_;
+}
+
+}  // namespace flapsim::cfd::io

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// Flow fields of a FlowSimulation written per block as .vtu files (velocity, pressure,
+/// vorticity, overset status) with one ParaView .pvd series per block.
+#include <filesystem>
+#include <vector>
+
+#include "flapsim/cfd/flow_simulation.hpp"
+#include "flapsim/cfd/io/vtu.hpp"
+
+namespace flapsim::cfd::io {
+
+class FlowFieldWriter {
+ public:
+  /// Writes an empty `<block>.pvd` per block into `dir` (fields go to `dir/fields/`).
+  FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim);
+  /// Writes the current fields as `fields/<block>_<index>.vtu` and adds them to the series at
+  /// `series_value` (the time; steady runs: the iteration, so that ParaView does not stack them).
+  void write(long index, double series_value);
+  long written() const { return written_; }
+
+ private:
+  std::filesystem::path dir_;
+  const FlowSimulation& sim_;
+  std::vector<PvdWriter> pvd_;
+  long written_ = 0;
+};
+
+}  // namespace flapsim::cfd::io
