@@ -1,0 +1,25 @@
+# The flow around a 2D elliptic wing section of the MAV I scale (chord 3 mm, thickness 0.45 mm)
+# hanging from its hinge at the top of the chord, in air at rest: one body-fitted O-grid to 15
+# chords that moves rigidly with the section (the coupling drives it), open at its outer circle.
+# Time step and end come from the coupled case.
+name: section_air_flow
+kind: flow
+fluid: {density: 1.2 kg/m^3, kinematic_viscosity: 1.5e-5 m^2/s}   # air at 20 °C
+time: {scheme: bdf2, step: 25 us, end: 10 ms}
+solver:
+  outer_iterations: 6
+  first_step_outer_iterations: 20
+  tolerance: 1e-7
+blocks:
+  wing:
+    generate:
+      type: ellipse-o-grid
+      semi_axes: [1.5 mm, 0.225 mm]
+      angle: 90 deg            # chord vertical: the wing hangs below its hinge
+      outer_radius: 45 mm
+      n_around: 96
+      n_radial: 40
+      growth: 1.12
+    boundaries:
+      wall: {type: wall}
+      outer: {type: pressure-outlet}

@@ -1,0 +1,170 @@
+#include "flapsim/fsi/fsi_case.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "flapsim/config/sections.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::fsi {
+
+namespace fs = std::filesystem;
+using config::Bounds;
+using config::Node;
+using units::Dimension;
+
+namespace {
+
+const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kTime{"s"}, kOne{"1"};
+// Per unit span of the 2D section.
+const Dimension kMassPerSpan{"kg/m"}, kInertiaPerSpan{"kg*m"}, kStiffnessPerSpan{"N/rad"}, kDampingPerSpan{"N*s/rad"};
+
+Vec3 vec2(const std::vector<double>& v) { return Vec3(v[0], v[1], 0.0); }
+
+void parse_section(const Node& n, SectionModel& s) {
+  s.mass = n.quantity_or("mass", kMassPerSpan, 0.0, Bounds::non_negative());
+  s.inertia = n.quantity("inertia", kInertiaPerSpan, Bounds::positive());
+  s.com_offset_0 = vec2(n.vector_or("com", kLength, 2, {0.0, 0.0}));
+  if (s.mass == 0.0 && s.com_offset_0.norm() > 0.0) n.fail("com", "a centre of mass offset needs the mass");
+  if (s.inertia < s.mass * s.com_offset_0.squaredNorm() * (1.0 - 1e-12))
+    n.fail("inertia", fmt::format("{:g} kg*m is below m |com|^2 = {:g} kg*m: not a physical inertia about the hinge",
+                                  s.inertia, s.mass * s.com_offset_0.squaredNorm()));
+  s.hinge_0 = vec2(n.vector_or("hinge", kLength, 2, {0.0, 0.0}));
+  s.stiffness = n.quantity("stiffness", kStiffnessPerSpan, Bounds::non_negative());
+  s.damping = n.quantity_or("damping", kDampingPerSpan, 0.0, Bounds::non_negative());
+  s.rest_angle = n.quantity_or("rest_angle", kAngle, 0.0, Bounds::any());
+  n.finish();
+}
+
+void parse_kinematics(const Node& n, const std::string& base, SectionModel& s, SectionState& init) {
+  if (auto st = n.optional_child("stroke")) {
+    s.stroke_radius = st->quantity("radius", kLength, Bounds::positive());
+    Vec3 d = vec2(st->vector_or("direction", kOne, 2, {1.0, 0.0}));
+    if (!(d.norm() > 0.0)) st->fail("direction", "must not be zero");
+    s.stroke_direction = d.normalized();
+    st->finish();
+    s.flap = config::parse_profile(n.child("flap"), base);
+  } else if (n.has("flap")) {
+    n.fail("flap", "a flapping profile needs 'stroke' (radius: the span station the section stands for)");
+  }
+  if (n.has("pitch")) s.pitch = config::parse_profile(n.child("pitch"), base);
+  if (auto i = n.optional_child("initial")) {
+    if (s.pitch) i->fail("", "the pitch is prescribed (kinematics.pitch); remove 'initial'");
+    init.theta = i->quantity_or("theta", kAngle, 0.0, Bounds::any());
+    init.theta_dot = i->quantity_or("theta_dot", kRate, 0.0, Bounds::any());
+    i->finish();
+  }
+  n.finish();
+}
+
+CouplingSettings parse_coupling(const Node& n) {
+  CouplingSettings c;
+  const std::string scheme = n.choice_or("scheme", {"staggered", "strong"}, "staggered");
+  c.scheme = scheme == "strong" ? CouplingScheme::strong : CouplingScheme::staggered;
+  c.extrapolation_order = n.integer_or("extrapolation_order", c.extrapolation_order, 0, 6);
+  c.extrapolation_samples = n.integer_or("extrapolation_samples", c.extrapolation_samples, c.extrapolation_order + 1, 50);
+  c.tolerance = n.quantity_or("tolerance", kAngle, c.tolerance, Bounds::positive());
+  c.max_subiterations = n.integer_or("max_subiterations", c.max_subiterations, 1, 1000);
+  c.initial_relaxation = n.quantity_or("relaxation", kOne, c.initial_relaxation, Bounds{0.0, 1.0, true});
+  c.divergence_angle = n.quantity_or("divergence_angle", kAngle, c.divergence_angle, Bounds::positive());
+  n.finish();
+  return c;
+}
+
+}  // namespace
+
+FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::string>& overrides) {
+  FsiCase fc;
+  fc.file = file;
+  fc.overrides = overrides;
+  // Overrides of the flow case travel under flow.<its key>.
+  std::map<std::string, std::string> own, flow_overrides;
+  for (const auto& [k, v] : overrides) {
+    const bool own_flow_key = k == "flow.case" || k == "flow.block" || k.rfind("flow.patches", 0) == 0;
+    if (k.rfind("flow.", 0) == 0 && !own_flow_key) flow_overrides[k.substr(5)] = v;
+    else own[k] = v;
+  }
+  auto source = std::make_shared<config::Source>(config::Source{file, own});
+  const YAML::Node yaml = config::load_yaml(file, own);
+  const Node root(yaml, source, "", &fc.resolved);
+  const std::string base = fs::path(file).parent_path().string();
+  fc.name = root.string_or("name", fs::path(file).stem().string());
+  root.string_or("description", "");
+  root.choice_or("kind", {"fsi"}, "fsi");
+
+  parse_section(root.child("section"), fc.section);
+  parse_kinematics(root.child("kinematics"), base, fc.section, fc.initial);
+  if (auto c = root.optional_child("coupling")) fc.coupling = parse_coupling(*c);
+  else fc.resolved.values["coupling"] = {{"scheme", "staggered"}};
+  fc.frequency = fc.section.stroke_radius > 0.0 ? fc.section.flap.frequency() : 0.0;
+  if (fc.section.pitch && fc.frequency == 0.0) fc.frequency = fc.section.pitch->frequency();
+
+  const Node time = root.child("time");
+  if (time.has("end") == time.has("cycles")) time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
+  if (time.has("cycles")) {
+    if (!(fc.frequency > 0.0)) time.fail("cycles", "the case has no periodic flapping or pitch profile; give 'end'");
+    fc.end_time = time.quantity("cycles", kOne, Bounds::positive()) / fc.frequency;
+  } else {
+    fc.end_time = time.quantity("end", kTime, Bounds::positive());
+  }
+  if (time.has("steps_per_cycle")) {
+    if (!(fc.frequency > 0.0)) time.fail("steps_per_cycle", "the case has no periodic profile; give 'step'");
+    if (time.has("step")) time.fail("step", "give either 'step' or 'steps_per_cycle'");
+    fc.time_step = 1.0 / (fc.frequency * time.integer_or("steps_per_cycle", 200, 4, 1000000));
+  } else {
+    fc.time_step = time.quantity("step", kTime, Bounds::positive());
+  }
+  if (fc.time_step > fc.end_time) time.fail("step", "the time step is longer than the run");
+  time.finish();
+  if (auto av = root.optional_child("averaging")) {
+    fc.skip_cycles = av->quantity_or("skip_cycles", kOne, fc.skip_cycles, Bounds::non_negative());
+    av->finish();
+  }
+  if (auto out = root.optional_child("output")) {
+    fc.output_every = out->integer_or("every", 0, 0, 1 << 30);
+    out->finish();
+  }
+
+  const Node flow = root.child("flow");
+  const std::string flow_file = config::resolve_path(base, flow.string("case"));
+  fc.wing_block = flow.string("block");
+  std::vector<std::string> patches = flow.has("patches") ? flow.strings("patches") : std::vector<std::string>{"wall"};
+  flow.finish();
+  root.finish();
+
+  // The flow case runs on this case's clock.
+  flow_overrides["time.step"] = fmt::format("{:.17g} s", fc.time_step);
+  flow_overrides["time.end"] = fmt::format("{:.17g} s", fc.end_time);
+  try {
+    fc.flow = cfd::load_flow_case(flow_file, flow_overrides);
+  } catch (const Error& e) {
+    throw ConfigError(fmt::format("{}: flow.case: {}", root.where("flow"), e.what()));
+  }
+  if (fc.flow.model.discretisation.time == cfd::fvm::TimeScheme::steady)
+    throw ConfigError(fmt::format("{}: flow.case {} is steady; a coupled run needs time.scheme euler or bdf2",
+                                  root.where("flow"), flow_file));
+  const cfd::OversetBlockInput* wing = nullptr;
+  for (const auto& b : fc.flow.blocks)
+    if (b.name == fc.wing_block) wing = &b;
+  if (!wing) throw ConfigError(fmt::format("{}: flow.block: the flow case has no block '{}'", root.where("flow"), fc.wing_block));
+  if (!wing->motion.is_static() || wing->deformation)
+    throw ConfigError(fmt::format("{}: flow.block: block '{}' has a motion of its own in {}; the section moves it (remove "
+                                  "its 'motion')", root.where("flow"), fc.wing_block, flow_file));
+  if (wing->mesh.dimension() != 2)
+    throw ConfigError(fmt::format("{}: flow.block: block '{}' is {}D; a pitching section needs a 2D flow",
+                                  root.where("flow"), fc.wing_block, wing->mesh.dimension()));
+  for (const auto& p : patches) {
+    bool found = false;
+    for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;
+    if (!found) throw ConfigError(fmt::format("{}: flow.patches: block '{}' has no patch '{}'", root.where("flow"), fc.wing_block, p));
+    fc.wing_parts.push_back(cfd::mesh::union_patch_name(fc.wing_block, p));
+  }
+  fc.resolved.values["flow"]["resolved"] = fc.flow.resolved.values;
+  fc.resolved.values["derived"] = {{"time_step[s]", fc.time_step}, {"end_time[s]", fc.end_time},
+                                   {"frequency[Hz]", fc.frequency}};
+  return fc;
+}
+
+}  // namespace flapsim::fsi

@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Coupled section case files (`flapsim fsi CASE.yaml`): a 2D wing section (structure, hinge,
+/// flapping profile of the wing tier), a flow case it moves in, the coupling scheme and the time
+/// span. Layout in docs/user-guide.md ("Coupled cases").
+#include <map>
+#include <string>
+#include <vector>
+
+#include "flapsim/cfd/flow_case.hpp"
+#include "flapsim/fsi/section_coupling.hpp"
+
+namespace flapsim::fsi {
+
+/// A parsed, validated coupled section case.
+struct FsiCase {
+  std::string file;
+  std::string name;
+  std::map<std::string, std::string> overrides;
+  config::Resolved resolved;
+  SectionModel section;
+  SectionState initial;
+  CouplingSettings coupling;
+  cfd::FlowCase flow;              ///< the flow case (its time step and end from this case)
+  std::string wing_block;          ///< the section's block of the flow case
+  std::vector<std::string> wing_parts;  ///< its patches (union names) carrying the loads
+  double time_step = 0.0;          ///< [s]
+  double end_time = 0.0;           ///< [s]
+  double frequency = 0.0;          ///< of the flapping profile [Hz] (0: none), for cycle averages
+  double skip_cycles = 1.0;        ///< cycles left out of the averages
+  int output_every = 0;            ///< steps between field files; 0: the last only
+};
+
+/// Loads a case; `--set` keys under `flow.` other than `flow.case`, `flow.block` and
+/// `flow.patches` are passed to the flow case (`flow.solver.outer_iterations=8`). Errors are
+/// ConfigError / IoError / MeshError naming the file, line and key.
+FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::string>& overrides);
+
+}  // namespace flapsim::fsi

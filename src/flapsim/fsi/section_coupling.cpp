@@ -1,0 +1,154 @@
+#include "flapsim/fsi/section_coupling.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::fsi {
+
+using Clock = std::chrono::steady_clock;
+
+// The pitch ODE in the form integrate::extrapolated_rk4_step takes: load(t_n, y_n) is the flow's
+// moment at the start of the step, derivative() the pitch equation for a given moment.
+struct SectionCoupling::Rk4System {
+  using State = std::array<double, 2>;
+  using Load = double;
+  const SectionModel& model;
+  double moment_now;
+  Load load(double, const State&) const { return moment_now; }
+  State derivative(double t, const State& y, Load moment) const {
+    return {y[1], pitch_acceleration(model, t, SectionState{y[0], y[1]}, moment)};
+  }
+};
+
+SectionCoupling::SectionCoupling(const SectionModel& model, CouplingSettings settings, cfd::FlowSimulation& sim,
+                                 int wing_block, std::vector<std::string> wing_parts, SectionState initial)
+    : model_(model), settings_(settings), sim_(sim), block_(wing_block), parts_(std::move(wing_parts)) {
+  if (!(model.inertia > 0.0)) throw ConfigError("pitching section: the hinge inertia must be positive");
+  if (settings_.extrapolation_samples < 1 || settings_.extrapolation_order < 0)
+    throw ConfigError("coupling: extrapolation needs samples >= 1 and order >= 0");
+  history_.order = settings_.extrapolation_order;
+  history_.samples = settings_.extrapolation_samples;
+  current_.time = sim.time();
+  current_.state = initial;
+  if (model.pitch) {
+    const auto p = model.pitch->evaluate(current_.time);
+    current_.state = {p.value, p.rate};
+  }
+  measure(current_);
+}
+
+// Loads on the section at its current placement, and the pitch acceleration they give.
+void SectionCoupling::measure(CoupledStep& s) const {
+  const Vec3 hinge = hinge_motion(model_, s.time).position;
+  const cfd::Loads l = sim_.loads(parts_, hinge);
+  s.moment_fluid = l.moment.z();
+  s.force_fluid = l.total();
+  s.theta_ddot = model_.pitch ? model_.pitch->evaluate(s.time).accel
+                              : pitch_acceleration(model_, s.time, s.state, s.moment_fluid);
+}
+
+SectionState SectionCoupling::implicit_step(double t_new, double dt, double moment) const {
+  // BDF2: v' = (3 x' - 4 x + x_) / 2dt for both θ and θ̇ (implicit Euler: v' = (x' - x) / dt);
+  // the pitch equation at t_new is solved for θ' by the secant method (it is linear in θ' but
+  // for the hinge-acceleration term's R(θ')).
+  const SectionState& y = current_.state;
+  const bool bdf2 = has_previous_ && sim_.flow_case().model.discretisation.time == cfd::fvm::TimeScheme::bdf2;
+  const auto rate = [&](double x_new, double x, double x_old) {
+    return bdf2 ? (3.0 * x_new - 4.0 * x + x_old) / (2.0 * dt) : (x_new - x) / dt;
+  };
+  const auto residual = [&](double th) {
+    const double thd = rate(th, y.theta, previous_.theta);
+    const double thdd = rate(thd, y.theta_dot, previous_.theta_dot);
+    return thdd - pitch_acceleration(model_, t_new, SectionState{th, thd}, moment);
+  };
+  double x0 = y.theta + dt * y.theta_dot, x1 = x0 + 1e-6 + 1e-6 * std::abs(x0);
+  double f0 = residual(x0), f1 = residual(x1);
+  for (int it = 0; it < 50 && f1 != 0.0 && f1 != f0; ++it) {
+    const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    x0 = x1, f0 = f1;
+    x1 = x2, f1 = residual(x1);
+    if (std::abs(x1 - x0) <= 1e-15 * (1.0 + std::abs(x1))) break;
+  }
+  return {x1, rate(x1, y.theta, previous_.theta)};
+}
+
+CoupledStep SectionCoupling::step(double dt) {
+  const auto wall0 = Clock::now();
+  const double t = current_.time, t_new = t + dt;
+  CoupledStep next;
+  next.time = t_new;
+  double flow_seconds = 0.0;
+  auto advance_flow = [&](double theta) {
+    const cfd::BlockPose pose{block_, section_pose(model_, t_new, theta)};
+    next.flow = sim_.advance(t_new, std::span<const cfd::BlockPose>(&pose, 1));
+    flow_seconds += next.flow.flow_seconds;
+  };
+  auto check = [&](double theta, const char* what) {
+    if (!std::isfinite(theta) || std::abs(theta) > settings_.divergence_angle)
+      throw SimulationError(fmt::format(
+          "coupled pitch diverged at t = {:.6g} s: theta = {:.4g} rad ({}; |theta| limit {} rad). A fluid added "
+          "inertia larger than the section's makes the staggered scheme unstable (Sec. 2.3.6): use coupling.scheme: "
+          "strong",
+          t_new, theta, what, settings_.divergence_angle));
+  };
+
+  if (model_.pitch) {  // active mode: the pitch is prescribed, the flow only reports
+    const auto p = model_.pitch->evaluate(t_new);
+    next.state = {p.value, p.rate};
+    advance_flow(p.value);
+  } else {
+    // Predictor: RK4 with the moment extrapolated from the samples up to t_n (Eq. 3.43).
+    Rk4System sys{model_, current_.moment_fluid};
+    Rk4System::State y{current_.state.theta, current_.state.theta_dot};
+    integrate::extrapolated_rk4_step(sys, t, y, dt, history_);
+    next.state = {y[0], y[1]};
+    check(next.state.theta, "predictor");
+    if (settings_.scheme == CouplingScheme::staggered) {
+      advance_flow(next.state.theta);
+    } else {
+      const cfd::FlowSimulation::Snapshot start = sim_.save();
+      double theta_flow = next.state.theta, r_prev = 0.0, omega = settings_.initial_relaxation;
+      bool converged = false;
+      for (int k = 0; k < settings_.max_subiterations; ++k) {
+        if (k > 0) sim_.restore(start);
+        advance_flow(theta_flow);
+        next.subiterations = k + 1;
+        const Vec3 hinge = hinge_motion(model_, t_new).position;
+        const double m1 = sim_.loads(parts_, hinge).moment.z();
+        const SectionState s = implicit_step(t_new, dt, m1);
+        check(s.theta, fmt::format("sub-iteration {}", k + 1).c_str());
+        const double r = s.theta - theta_flow;
+        next.state = s;
+        next.residual = std::abs(r);
+        if (std::abs(r) <= settings_.tolerance) {
+          converged = true;
+          break;
+        }
+        // Aitken's Δ² update of the relaxation factor (scalar interface).
+        if (k > 0 && r != r_prev) omega = -omega * r_prev / (r - r_prev);
+        theta_flow += omega * r;
+        r_prev = r;
+      }
+      if (!converged)
+        throw SimulationError(fmt::format(
+            "coupling sub-iterations did not converge at t = {:.6g} s: |theta_structure - theta_flow| = {:.3g} rad "
+            "after {} sub-iterations (tolerance {:.3g} rad); raise coupling.max_subiterations or reduce the time step",
+            t_new, next.residual, next.subiterations, settings_.tolerance));
+      next.state.theta = theta_flow;  // the pitch the flow was computed with (within the tolerance)
+    }
+  }
+  measure(next);
+  previous_ = current_.state;
+  has_previous_ = true;
+  current_ = next;
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  current_.flow.flow_seconds = flow_seconds;
+  current_.coupling_seconds = wall - flow_seconds;
+  return current_;
+}
+
+}  // namespace flapsim::fsi
