@@ -231,3 +231,41 @@ flapsim_cli_test(plot_flow_run_draws_residuals_and_fields 0 [[^$]] --stdout [[fl
   --pre "${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run -q --set=blocks.cavity.generate.cells=[12,12]"
   --check "test -s @TMP@/run/plots/residuals.png && test -s @TMP@/run/plots/flow.png"
   -- ${FLAPSIM} plot @TMP@/run)
+
+# --- flapsim fsi (issue 12): a wing section pitching in the flow ---------------------------------
+set(FSI ${PROJECT_SOURCE_DIR}/cases/fsi)
+# The CI's end-to-end coupled run: the shipped air section, coarse, a quarter of a cycle.
+set(FSI_COARSE --set time.cycles=0.25 --set time.steps_per_cycle=120 --set flow.blocks.wing.generate.n_around=32
+  --set flow.blocks.wing.generate.n_radial=16 --set flow.blocks.wing.generate.growth=1.3 --set output.every=15)
+flapsim_cli_test(fsi_passive_section_writes_the_run_directory 0 [[pitch oscillation|sub-iterations per step]]
+  --check [[head -1 @TMP@/run/timeseries.csv | grep -q '^t\[s\],phi\[rad\].*theta\[rad\].*lift\[N/m\].*tau_hinge\[N\*m/m\]' && test $(wc -l < @TMP@/run/timeseries.csv) -eq 32 && test $(wc -l < @TMP@/run/residuals.csv) -eq 31 && head -1 @TMP@/run/forces.csv | grep -q 'wing/wall_pressure_fx' && test -s @TMP@/run/wing.pvd && test $(ls @TMP@/run/fields | wc -l) -eq 3 && grep -q '"status": "ok"' @TMP@/run/summary.json && grep -q '"kind": "fsi"' @TMP@/run/summary.json && test -s @TMP@/run/case.yaml]]
+  -- ${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run ${FSI_COARSE})
+flapsim_cli_test(fsi_progress_names_step_cycle_pitch_and_time_left 0 [[^step +10/30  t = .* cycle 0\.08  pitch .* deg  sub-it  1 .* left [0-9]+ s$]]
+  -- ${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run ${FSI_COARSE})
+flapsim_cli_test(fsi_plot_draws_the_section_and_the_flow 0 [[^$]] --stdout [[section\.png]] --stdout [[flow\.png]]
+  --pre "${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run -q --set time.cycles=0.05 --set time.steps_per_cycle=120 --set flow.blocks.wing.generate.n_around=32 --set flow.blocks.wing.generate.n_radial=16 --set flow.blocks.wing.generate.growth=1.3"
+  --check "test -s @TMP@/run/plots/section.png && test -s @TMP@/run/plots/residuals.png"
+  -- ${FLAPSIM} plot @TMP@/run)
+flapsim_cli_test(fsi_staggered_water_diverges_and_keeps_its_results 1
+  [[^flapsim: error: coupled pitch diverged at t = 0\.03875 s: .*use coupling\.scheme: strong]]
+  --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/timeseries.csv) -gt 20 && test -s @TMP@/run/fields/wing_000000.vtu && ! grep -qi nan @TMP@/run/timeseries.csv]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set coupling.scheme=staggered)
+flapsim_cli_test(fsi_unconverged_subiterations_stop_naming_the_time 1
+  [[^flapsim: error: coupling sub-iterations did not converge at t = 0\.00125 s]]
+  --check [[grep -q '"status": "failed"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set coupling.max_subiterations=1 --set coupling.tolerance=1e-12)
+flapsim_cli_test(fsi_section_block_with_a_motion_is_refused 1 [[flow\.block: block 'wing' has a motion of its own]]
+  --check [[test ! -e @TMP@/run]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run
+     "--set=flow.blocks.wing.motion={rotation: {angle: {amplitude: 1 deg, frequency: 1 Hz}}}")
+flapsim_cli_test(fsi_unknown_section_key_is_named 1 [[unknown key 'section\.stifness'.*known here: .*stiffness]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set section.stifness=1)
+flapsim_cli_test(fsi_unknown_flow_key_is_named_in_the_flow_case 1 [[flow\.case: --set solver\.outer_iterationz=3: unknown key]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set flow.solver.outer_iterationz=3)
+flapsim_cli_test(fsi_steady_flow_case_is_refused 1 [[flow\.case: .*ellipse_section_flow\.yaml is a steady flow case]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set flow.time.scheme=steady)
+flapsim_cli_test(fsi_unknown_patch_is_named 1 [[flow\.patches: block 'wing' has no patch 'tip']]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run "--set=flow.patches=[tip]")
+flapsim_cli_test(fsi_non_physical_inertia_is_named 1 [[section\.inertia: non-physical value -1 kg\*m]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set section.inertia=-1)
+flapsim_cli_test(help_lists_fsi 0 [[^$]] --stdout [[^ +fsi +]] -- ${FLAPSIM} --help)

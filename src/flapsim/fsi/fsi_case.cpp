@@ -134,31 +134,35 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   flow.finish();
   root.finish();
 
+  // A steady flow case has no clock to run on (refused before its time keys are set).
+  {
+    const YAML::Node peek = config::load_yaml(flow_file, flow_overrides);
+    if (peek["time"] && peek["time"]["scheme"] && peek["time"]["scheme"].as<std::string>() == "steady")
+      throw ConfigError(fmt::format("{}: {} is a steady flow case; a coupled run needs time.scheme euler or bdf2",
+                                    flow.where("case"), flow_file));
+  }
   // The flow case runs on this case's clock.
   flow_overrides["time.step"] = fmt::format("{:.17g} s", fc.time_step);
   flow_overrides["time.end"] = fmt::format("{:.17g} s", fc.end_time);
   try {
     fc.flow = cfd::load_flow_case(flow_file, flow_overrides);
   } catch (const Error& e) {
-    throw ConfigError(fmt::format("{}: flow.case: {}", root.where("flow"), e.what()));
+    throw ConfigError(fmt::format("{}: {}", flow.where("case"), e.what()));
   }
-  if (fc.flow.model.discretisation.time == cfd::fvm::TimeScheme::steady)
-    throw ConfigError(fmt::format("{}: flow.case {} is steady; a coupled run needs time.scheme euler or bdf2",
-                                  root.where("flow"), flow_file));
   const cfd::OversetBlockInput* wing = nullptr;
   for (const auto& b : fc.flow.blocks)
     if (b.name == fc.wing_block) wing = &b;
-  if (!wing) throw ConfigError(fmt::format("{}: flow.block: the flow case has no block '{}'", root.where("flow"), fc.wing_block));
+  if (!wing) throw ConfigError(fmt::format("{}: the flow case has no block '{}'", flow.where("block"), fc.wing_block));
   if (!wing->motion.is_static() || wing->deformation)
-    throw ConfigError(fmt::format("{}: flow.block: block '{}' has a motion of its own in {}; the section moves it (remove "
-                                  "its 'motion')", root.where("flow"), fc.wing_block, flow_file));
+    throw ConfigError(fmt::format("{}: block '{}' has a motion of its own in {}; the section moves it (remove "
+                                  "its 'motion')", flow.where("block"), fc.wing_block, flow_file));
   if (wing->mesh.dimension() != 2)
-    throw ConfigError(fmt::format("{}: flow.block: block '{}' is {}D; a pitching section needs a 2D flow",
-                                  root.where("flow"), fc.wing_block, wing->mesh.dimension()));
+    throw ConfigError(fmt::format("{}: block '{}' is {}D; a pitching section needs a 2D flow (3D wings: not yet)",
+                                  flow.where("block"), fc.wing_block, wing->mesh.dimension()));
   for (const auto& p : patches) {
     bool found = false;
     for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;
-    if (!found) throw ConfigError(fmt::format("{}: flow.patches: block '{}' has no patch '{}'", root.where("flow"), fc.wing_block, p));
+    if (!found) throw ConfigError(fmt::format("{}: block '{}' has no patch '{}'", flow.where("patches"), fc.wing_block, p));
     fc.wing_parts.push_back(cfd::mesh::union_patch_name(fc.wing_block, p));
   }
   fc.resolved.values["flow"]["resolved"] = fc.flow.resolved.values;
