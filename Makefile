@@ -51,6 +51,7 @@ bench: build
 	$(BUILD)/bench/flapsim_bench_overset
 	$(BUILD)/bench/flapsim_bench_linear
 	$(BUILD)/bench/flapsim_bench_cfd
+	$(BUILD)/bench/flapsim_bench_fsi
 
 # Opens the demo's mesh and flow runs in ParaView (its own readers): installs Debian's
 # python3-paraview (about 300 MB, so not part of deps), then scripts/paraview_check.py.

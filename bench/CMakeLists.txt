@@ -23,3 +23,8 @@ target_link_libraries(flapsim_bench_linear PRIVATE flapsim_cfd flapsim_warnings 
 add_executable(flapsim_bench_cfd bench_cfd.cpp)
 target_link_libraries(flapsim_bench_cfd PRIVATE flapsim_cfd flapsim_warnings benchmark::benchmark)
 target_compile_definitions(flapsim_bench_cfd PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Coupled wing section (issue 12): per coupled step, the coupling's own share.
+add_executable(flapsim_bench_fsi bench_fsi.cpp)
+target_link_libraries(flapsim_bench_fsi PRIVATE flapsim_fsi flapsim_warnings benchmark::benchmark)
+target_compile_definitions(flapsim_bench_fsi PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
