@@ -1,5 +1,5 @@
 # flapsim: the two set-up commands of README.md.
-#   make demo   install dependencies, build, run wing, sweep, vehicle, overset and flow cases, write plots
+#   make demo   install dependencies, build, run wing, sweep, vehicle, overset, flow and coupled cases, write plots
 #   make test   install dependencies, build, run the whole test suite
 BUILD     ?= build
 BUILD_TYPE ?= Release
@@ -43,6 +43,10 @@ demo: build
 	$(FLAPSIM) cfd cases/cfd/cavity_immersed_cylinder.yaml --set 'blocks.background.generate.cells=[60, 60]' \
 	  --out $(DEMO_DIR)/cavity-immersed-cylinder
 	$(FLAPSIM) plot $(DEMO_DIR)/cavity-immersed-cylinder
+	$(FLAPSIM) fsi cases/fsi/passive_section_air.yaml --out $(DEMO_DIR)/passive-section-air
+	$(FLAPSIM) plot $(DEMO_DIR)/passive-section-air
+	$(FLAPSIM) fsi cases/fsi/ellipse_free_decay.yaml --out $(DEMO_DIR)/ellipse-free-decay
+	$(FLAPSIM) plot $(DEMO_DIR)/ellipse-free-decay
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"
 
 bench: build
