@@ -7,9 +7,11 @@ kind: flow
 fluid: {density: 1000 kg/m^3, kinematic_viscosity: 1e-6 m^2/s}   # water at 20 °C
 time: {scheme: bdf2, step: 0.01 s, end: 1 s}
 solver:
-  outer_iterations: 8
-  first_step_outer_iterations: 20
-  tolerance: 1e-7
+  # Every step converged: the outer iterations stop at the tolerance. With a fixed 6-8 a step
+  # the hinge moment was off by 20 % (docs/theory/fsi.md).
+  outer_iterations: 40
+  first_step_outer_iterations: 60
+  tolerance: 1e-5
 blocks:
   wing:
     generate:

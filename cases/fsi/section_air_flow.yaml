@@ -7,9 +7,11 @@ kind: flow
 fluid: {density: 1.2 kg/m^3, kinematic_viscosity: 1.5e-5 m^2/s}   # air at 20 °C
 time: {scheme: bdf2, step: 25 us, end: 10 ms}
 solver:
-  outer_iterations: 6
-  first_step_outer_iterations: 20
-  tolerance: 1e-7
+  # Every step converged: the outer iterations stop at the tolerance. With a fixed 6-8 a step
+  # the hinge moment was off by 20 % (docs/theory/fsi.md).
+  outer_iterations: 40
+  first_step_outer_iterations: 60
+  tolerance: 1e-5
 blocks:
   wing:
     generate:

@@ -61,22 +61,21 @@ TEST(SectionCoupling, FreeDecayInWaterOscillatesWithThePotentialFlowAddedInertia
   std::printf("free decay: %.4f Hz (potential flow %.4f Hz, in vacuo %.4f Hz): %+.2f %%\n", f, f_potential, f_vacuum,
               100.0 * (f / f_potential - 1.0));
   EXPECT_NEAR(f, f_potential, 0.05 * f_potential);
-  EXPECT_NEAR(f, f_potential, 0.02 * f_potential);  // what the code achieves: -0.9 %
+  EXPECT_NEAR(f, f_potential, 0.01 * f_potential);  // what the code achieves: -0.36 %
   // It decays (viscosity) but keeps oscillating.
   double late = 0.0;
   for (std::size_t i = h.t.size() / 2; i < h.t.size(); ++i) late = std::max(late, std::abs(h.theta[i]));
   EXPECT_LT(late, c.initial.theta);
   EXPECT_GT(late, 0.5 * c.initial.theta);
+  // Bounded by its start, with a few sub-iterations a step (Aitken; 3 measured).
+  double max_sub = 0;
+  for (double s : h.subiterations) max_sub = std::max(max_sub, s);
+  EXPECT_LE(max_sub, 6);
+  for (double th : h.theta) ASSERT_LT(std::abs(th), 1.01 * c.initial.theta);
 }
 
 TEST(SectionCoupling, StaggeredSchemeDivergesInWaterWhereTheStrongOneConverges) {
-  const FsiCase strong = load_fsi_case(kCases + "ellipse_free_decay.yaml", {});
-  const History h = run(strong);
-  double max_sub = 0;
-  for (double s : h.subiterations) max_sub = std::max(max_sub, s);
-  EXPECT_LE(max_sub, 6);  // Aitken: a few sub-iterations per step
-  for (double th : h.theta) ASSERT_LT(std::abs(th), 1.01 * strong.initial.theta);
-
+  // The strong scheme on this case: FreeDecayInWater... (bounded, a few sub-iterations a step).
   const FsiCase weak = load_fsi_case(kCases + "ellipse_free_decay.yaml", {{"coupling.scheme", "staggered"}});
   try {
     run(weak);

@@ -1,6 +1,7 @@
 // The flow solver against published benchmarks (tables in tests/data/ with their citations):
 // the lid-driven cavity of Ghia, Ghia & Shin (1982) at Re = 100 and 1000, and the steady
-// cylinder benchmark 2D-1 of Schaefer & Turek (1996).
+// cylinder benchmark 2D-1 of Schaefer & Turek (1996); the small-amplitude oscillating cylinder of
+// Stokes (1851) and Wang (1968) (forces on a body moving in fluid at rest).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "flapsim/cfd/flow_case.hpp"
+#include "flapsim/cfd/flow_simulation.hpp"
+#include "flapsim/cfd/fvm/analytic.hpp"
 #include "flapsim/cfd/fvm/flow_solver.hpp"
 #include "flapsim/cfd/fvm/forces.hpp"
 #include "flapsim/cfd/generate/channel_cylinder.hpp"
@@ -203,3 +207,44 @@ TEST(FlowValidation, SchaeferTurek2D1DragLiftAndPressureDropAreInThePublishedInt
 }
 
 }  // namespace
+
+namespace {
+
+// C_a and k' of F = -rho pi a^2 (C_a du/dt + k' omega u), fitted over the last period of a run of
+// cases/cfd/oscillating_cylinder_stokes.yaml (x = A (1 - cos omega t)).
+std::pair<double, double> oscillating_cylinder_coefficients(const std::map<std::string, std::string>& overrides) {
+  const FlowCase c = load_flow_case(std::string(FLAPSIM_SOURCE_DIR) + "/cases/cfd/oscillating_cylinder_stokes.yaml",
+                                    overrides);
+  const double a = 0.01, amplitude = c.blocks[0].motion.translation[0].amplitude;
+  const double omega = 2 * M_PI * c.blocks[0].motion.translation[0].frequency, rho = c.model.fluid.density;
+  FlowSimulation sim(c);
+  const long n = std::lround((c.end_time - c.start_time) / c.time_step);
+  const long per_period = std::lround(2 * M_PI / omega / c.time_step);
+  double fu = 0, fa = 0, uu = 0, aa = 0;
+  for (long k = 1; k <= n; ++k) {
+    sim.advance(c.start_time + static_cast<double>(k) * c.time_step, c.time_step);
+    if (k <= n - per_period) continue;
+    const double t = sim.time();
+    const double u = amplitude * omega * std::sin(omega * t), du = amplitude * omega * omega * std::cos(omega * t);
+    const double f = sim.loads("cylinder/wall", Vec3::Zero()).total().x();
+    fu += f * u, fa += f * du, uu += u * u, aa += du * du;
+  }
+  const double m = rho * M_PI * a * a;
+  return {-fa / aa / m, -fu / uu / (m * omega)};
+}
+
+}  // namespace
+
+TEST(FlowValidation, OscillatingCylinderForceMatchesStokesAndWang) {
+  // beta = 1000, KC = 0.157, 64 x 73 cells to 40 radii, T/100, every step converged.
+  const auto [c_a, k] = oscillating_cylinder_coefficients({});
+  const auto wang = analytic::oscillating_cylinder_wang(1000.0);
+  std::printf("oscillating cylinder, beta 1000: C_a = %.4f (Wang %.4f, %+.2f %%), k' = %.4f (Wang %.4f, %+.1f %%)\n",
+              c_a, wang.added_mass, 100 * (c_a / wang.added_mass - 1), k, wang.damping, 100 * (k / wang.damping - 1));
+  // Achieved: C_a +0.01 %, k' +7 % (the wall shear's one-sided gradient, first order; it falls to
+  // +3.5 % on a grid twice as fine: docs/theory/fvm.md).
+  EXPECT_NEAR(c_a, wang.added_mass, 0.005 * wang.added_mass);
+  EXPECT_NEAR(k, wang.damping, 0.10 * wang.damping);
+  // Without the viscous terms the force would be potential flow's: C_a = 1, k' = 0.
+  EXPECT_GT(c_a - 1.0, 0.8 * (wang.added_mass - 1.0));
+}

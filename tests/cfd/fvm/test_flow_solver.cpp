@@ -452,6 +452,21 @@ using namespace flapsim::cfd;
 using namespace flapsim::cfd::fvm;
 using namespace flapsim::cfd::fvm::testing;
 
+TEST(Analytic, StokesBesselFormOfTheOscillatingCylinderAgreesWithWangsExpansion) {
+  // Two independent evaluations of the small-amplitude force: Stokes' K_1/K_0 ratio by its
+  // asymptotic series, and Wang's three-term expansion in beta.
+  for (double beta : {100.0, 1000.0, 8000.0}) {
+    const auto s = analytic::oscillating_cylinder_stokes(beta), w = analytic::oscillating_cylinder_wang(beta);
+    EXPECT_NEAR(s.added_mass, w.added_mass, 3.0 / (beta * beta)) << beta;
+    EXPECT_NEAR(s.damping, w.damping, 3.0 / (beta * beta)) << beta;
+  }
+  // The potential-flow limit: C_a -> 1, k' -> 0 as beta grows.
+  const auto far = analytic::oscillating_cylinder_wang(1e12);
+  EXPECT_NEAR(far.added_mass, 1.0, 1e-5);
+  EXPECT_NEAR(far.damping, 0.0, 1e-5);
+  EXPECT_NEAR(analytic::oscillating_cylinder_wang(1000.0).added_mass, 1.0714, 1e-4);
+}
+
 TEST(Analytic, TaylorGreenVorticesSolveTheNavierStokesEquations) {
   // Finite differences of the exact fields: continuity and momentum residuals vanish.
   const analytic::TaylorGreen tg{1.2, 0.03};

@@ -43,4 +43,20 @@ struct TaylorGreen {
   double pressure(const Vec3& x, double t) const;
 };
 
+/// Force on a circular cylinder oscillating with small amplitude (KC << 1) in a viscous fluid at
+/// rest, per unit length: F = -rho pi a^2 (C_a du/dt + k' omega u), u the cylinder's velocity.
+/// Stokes (1851): C_a + i k' = 1 + 4 K_1(s) / (s K_0(s)) with s = a sqrt(i omega / nu)
+/// (linearised Navier-Stokes, exact as KC -> 0).
+struct OscillatingCylinder {
+  double added_mass = 1.0;  ///< C_a (1: potential flow)
+  double damping = 0.0;     ///< k'
+};
+/// Wang (1968)'s expansion in beta = D^2 f / nu (Sarpkaya's frequency parameter) for beta >> 1:
+/// C_a = 1 + 4 (pi beta)^-1/2 + (pi beta)^-3/2, k' = 4 (pi beta)^-1/2 + 4 (pi beta)^-1
+/// - (pi beta)^-3/2 (his C_M - 1 and, via k' = 8 KC C_D / (3 pi^3), his C_D).
+OscillatingCylinder oscillating_cylinder_wang(double beta);
+/// Stokes' Bessel form evaluated with the large-argument series of K_0 and K_1 (Abramowitz &
+/// Stegun 9.7.2, `terms` terms): an independent check of the expansion, valid for beta >~ 10.
+OscillatingCylinder oscillating_cylinder_stokes(double beta, int terms = 8);
+
 }  // namespace flapsim::cfd::fvm::analytic
