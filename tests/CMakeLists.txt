@@ -33,7 +33,7 @@ function(flapsim_cfd_test_module name)
   target_link_libraries(flapsim_${name}_tests PRIVATE flapsim_cfd)
 endfunction()
 flapsim_cfd_test_module(cfd_mesh cfd/mesh/test_mesh_geometry.cpp cfd/mesh/test_renumbering.cpp
-  cfd/mesh/test_motion.cpp)
+  cfd/mesh/test_motion.cpp cfd/test_block_motion.cpp)
 flapsim_cfd_test_module(cfd_io_lib cfd/io/test_gmsh.cpp cfd/io/test_cgns.cpp)
 # test_cgns.cpp writes a structured zone through the CGNS library itself.
 target_link_libraries(flapsim_cfd_io_lib_tests PRIVATE ${CGNS_LIBRARY})

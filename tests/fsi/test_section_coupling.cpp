@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flapsim/cfd/flow_case.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/fsi/fsi_case.hpp"
 #include "flapsim/fsi/section_coupling.hpp"
@@ -16,7 +17,7 @@ namespace {
 const std::string kCases = std::string(FLAPSIM_SOURCE_DIR) + "/cases/fsi/";
 
 struct History {
-  std::vector<double> t, theta, subiterations;
+  std::vector<double> t, theta, subiterations, moment;
 };
 
 // Runs a case's coupled section for `steps` steps (all of them if 0).
@@ -36,6 +37,7 @@ History run(const FsiCase& c, long steps = 0) {
     h.t.push_back(s.time);
     h.theta.push_back(s.state.theta);
     h.subiterations.push_back(s.subiterations);
+    h.moment.push_back(s.moment_fluid);
   }
   return h;
 }
@@ -128,6 +130,31 @@ TEST(SectionCoupling, PrescribedPitchMovesTheSectionAsTheProfileSays) {
   const History h = run(c, 8);
   for (std::size_t i = 0; i < h.t.size(); ++i)
     EXPECT_NEAR(h.theta[i], 5 * std::numbers::pi / 180 * std::sin(2 * std::numbers::pi * 20 * h.t[i]), 1e-14);
+}
+
+TEST(SectionCoupling, ActiveSectionAndPrescribedPlungePitchFlowAreOneMotion) {
+  // The same kinematics written twice: as a coupled section with its pitch prescribed, and as a
+  // flow case whose block moves with `type: plunge-pitch` (cfd/block_motion). One profile code.
+  const std::string kinematics =
+      "{stroke: {radius: 10 mm}, flap: {type: sinusoid, amplitude: 30 deg, frequency: 20 Hz}, "
+      "pitch: {type: sinusoid, amplitude: 10 deg, frequency: 20 Hz, phase: 90 deg}}";
+  const FsiCase active = load_fsi_case(kCases + "ellipse_free_decay.yaml", {{"kinematics", kinematics}});
+  const History h = run(active, 6);
+  cfd::FlowCase flow = cfd::load_flow_case(
+      kCases + "ellipse_section_flow.yaml",
+      {{"time.step", "1.25 ms"},
+       {"blocks.wing.motion", "{type: plunge-pitch, pivot: [0, 0], stroke: {radius: 10 mm}, flap: {type: sinusoid, "
+                              "amplitude: 30 deg, frequency: 20 Hz}, pitch: {type: sinusoid, amplitude: 10 deg, "
+                              "frequency: 20 Hz, phase: 90 deg}}"}});
+  cfd::FlowSimulation sim(flow);
+  for (int k = 1; k <= 6; ++k) sim.advance(k * 1.25e-3, 1.25e-3);
+  // Pitch from the pose, and the hinge moment, agree with the coupled run's.
+  const auto pose = sim.pose(0);
+  EXPECT_NEAR(std::atan2(pose.rotation(1, 0), pose.rotation(0, 0)), h.theta.back(), 1e-12);
+  const Vec3 hinge = hinge_motion(active.section, sim.time()).position;
+  const double m_flow = sim.loads("wing/wall", hinge).moment.z();
+  EXPECT_NEAR(h.moment.back(), m_flow, 1e-9 * std::abs(m_flow));
+  EXPECT_GT(std::abs(m_flow), 0.0);
 }
 
 }  // namespace

@@ -215,8 +215,8 @@ namespace {
 std::pair<double, double> oscillating_cylinder_coefficients(const std::map<std::string, std::string>& overrides) {
   const FlowCase c = load_flow_case(std::string(FLAPSIM_SOURCE_DIR) + "/cases/cfd/oscillating_cylinder_stokes.yaml",
                                     overrides);
-  const double a = 0.01, amplitude = c.blocks[0].motion.translation[0].amplitude;
-  const double omega = 2 * M_PI * c.blocks[0].motion.translation[0].frequency, rho = c.model.fluid.density;
+  const double a = 0.01, amplitude = c.blocks[0].motion.harmonic()->translation[0].amplitude;
+  const double omega = 2 * M_PI * c.blocks[0].motion.harmonic()->translation[0].frequency, rho = c.model.fluid.density;
   FlowSimulation sim(c);
   const long n = std::lround((c.end_time - c.start_time) / c.time_step);
   const long per_period = std::lround(2 * M_PI / omega / c.time_step);

@@ -41,6 +41,7 @@ add_library(flapsim_cfd
   io/vtu.cpp
   io/tecplot_writer.cpp
   io/mesh_file.cpp
+  block_motion.cpp
   overset_case.cpp
   io/assembly_run.cpp
   linear/linear_solver.cpp

@@ -1,5 +1,7 @@
 #include "flapsim/cfd/overset_case.hpp"
 
+#include "flapsim/config/sections.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -50,7 +52,51 @@ mesh::Harmonic parse_harmonic(const Node& n, const Dimension& value, const Dimen
   return h;
 }
 
-mesh::PrescribedRigidMotion parse_motion(const Node& n, int dim) {
+// motion: {type: flapping, root, stroke_axis, hinge_axis, flap, pitch, deviation} (3D).
+FlappingMotion parse_flapping(const Node& n, int dim, const std::string& base) {
+  if (dim != 3) n.fail("type", "a flapping wing (stroke about an axis) is 3D; a 2D section uses type: plunge-pitch");
+  FlappingMotion m;
+  m.root = vec(n.vector_or("root", kLength, 3, {0.0, 0.0, 0.0}));
+  m.stroke_axis = vec(n.vector_or("stroke_axis", kOne, 3, {0.0, 0.0, 1.0}));
+  m.hinge_axis = vec(n.vector_or("hinge_axis", kOne, 3, {1.0, 0.0, 0.0}));
+  if (!(m.stroke_axis.norm() > 0.0)) n.fail("stroke_axis", "must not be zero");
+  if (!(m.hinge_axis.norm() > 0.0)) n.fail("hinge_axis", "must not be zero");
+  m.stroke_axis.normalize();
+  m.hinge_axis.normalize();
+  if (std::abs(m.stroke_axis.dot(m.hinge_axis)) > 1e-9)
+    n.fail("hinge_axis", fmt::format("must be normal to the stroke axis (their cosine is {:.3g})",
+                                     m.stroke_axis.dot(m.hinge_axis)));
+  m.flap = config::parse_profile(n.child("flap"), base);
+  if (n.has("pitch")) m.pitch = config::parse_profile(n.child("pitch"), base);
+  if (n.has("deviation")) m.deviation = config::parse_profile(n.child("deviation"), base);
+  n.finish();
+  return m;
+}
+
+// motion: {type: plunge-pitch, pivot, stroke: {radius, direction}, flap, pitch} (2D).
+PlungePitchMotion parse_plunge_pitch(const Node& n, int dim, const std::string& base) {
+  if (dim != 2) n.fail("type", "a plunging and pitching section is 2D; a 3D wing uses type: flapping");
+  PlungePitchMotion m;
+  m.pivot = vec(n.vector_or("pivot", kLength, 2, {0.0, 0.0}));
+  if (auto st = n.optional_child("stroke")) {
+    m.stroke_radius = st->quantity("radius", kLength, Bounds::positive());
+    m.stroke_direction = vec(st->vector_or("direction", kOne, 2, {1.0, 0.0}));
+    if (!(m.stroke_direction.norm() > 0.0)) st->fail("direction", "must not be zero");
+    m.stroke_direction.normalize();
+    st->finish();
+    m.flap = config::parse_profile(n.child("flap"), base);
+  } else if (n.has("flap")) {
+    n.fail("flap", "a flapping profile needs 'stroke' (radius: the span station the section stands for)");
+  }
+  if (n.has("pitch")) m.pitch = config::parse_profile(n.child("pitch"), base);
+  n.finish();
+  return m;
+}
+
+BlockMotion parse_motion(const Node& n, int dim, const std::string& base) {
+  const std::string type = n.choice_or("type", {"harmonic", "flapping", "plunge-pitch"}, "harmonic");
+  if (type == "flapping") return parse_flapping(n, dim, base);
+  if (type == "plunge-pitch") return parse_plunge_pitch(n, dim, base);
   mesh::PrescribedRigidMotion m;
   if (auto t = n.optional_child("translation")) {
     const char* axes[3] = {"x", "y", "z"};
@@ -324,7 +370,7 @@ std::vector<OversetBlockInput> load_overset_blocks(const Node& blocks, const fs:
     }
     if (auto mo = b.optional_child("motion")) {
       if (i == 0 && !options.background_may_move) mo->fail("", "the background does not move");
-      in.motion = parse_motion(*mo, m.dimension());
+      in.motion = parse_motion(*mo, m.dimension(), base.string());
     }
     if (auto de = b.optional_child("deformation")) {
       if (i == 0 && !options.background_may_move) de->fail("", "the background does not deform");

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "flapsim/cfd/block_motion.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/cfd/overset/assembly.hpp"
 #include "flapsim/config/node.hpp"
@@ -21,7 +22,7 @@ struct OversetBlockInput {
   std::string name;
   mesh::Mesh mesh;
   overset::BlockSpec spec;
-  mesh::PrescribedRigidMotion motion;
+  BlockMotion motion;
   mesh::Deformation deformation;  ///< empty: the block is rigid
   std::string source;  ///< "file <path>" or "generate <type>", for the summary
 };

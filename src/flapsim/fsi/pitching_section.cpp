@@ -1,5 +1,7 @@
 #include "flapsim/fsi/pitching_section.hpp"
 
+#include "flapsim/cfd/block_motion.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -28,11 +30,7 @@ HingeMotion hinge_motion(const SectionModel& m, double t) {
 }
 
 cfd::mesh::RigidPose section_pose(const SectionModel& m, double t, double theta) {
-  cfd::mesh::RigidPose p;
-  p.pivot = m.hinge_0;
-  p.translation = hinge_motion(m, t).position - m.hinge_0;
-  p.rotation = rotation_z(theta);
-  return p;
+  return cfd::plunge_pitch_pose(m.hinge_0, hinge_motion(m, t).position - m.hinge_0, theta);
 }
 
 double pitch_acceleration(const SectionModel& m, double t, const SectionState& y, double moment_fluid) {

@@ -87,7 +87,7 @@ TEST(FlowSimulation, RestoredOversetSnapshotRepeatsTheNextStepsToRoundOff) {
 
 TEST(FlowSimulation, DrivenPosesGiveThePrescribedMotionsFlow) {
   const FlowCase prescribed = coarse_moving_cylinder();
-  const mesh::PrescribedRigidMotion motion = prescribed.blocks[1].motion;
+  const BlockMotion motion = prescribed.blocks[1].motion;
   FlowSimulation a(prescribed);
   FlowSimulation b(coarse_moving_cylinder({{"blocks.cylinder.motion.translation.x.amplitude", "0 m"}}), {"cylinder"});
   ASSERT_TRUE(b.moving());

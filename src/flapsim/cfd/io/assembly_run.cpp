@@ -72,7 +72,7 @@ nlohmann::json run_overset_case(OversetCase& c, const std::string& dir,
     block_names.push_back(b.name);
     sources.push_back(b.source);
   }
-  std::vector<mesh::PrescribedRigidMotion> motions;
+  std::vector<BlockMotion> motions;
   std::vector<mesh::Deformation> deformations;
   for (const auto& b : c.blocks) {
     motions.push_back(b.motion);
