@@ -57,7 +57,7 @@ void Air20kStaggered2000(benchmark::State& s) {
   o["time.steps_per_cycle"] = "2000";
   CoupledSection(s, "passive_section_air.yaml", o);
 }
-void Air20kStaggered2000OneOuter(benchmark::State& s) {
+void Air20kStaggered2000TwoOuter(benchmark::State& s) {
   auto o = k20k;
   o["time.steps_per_cycle"] = "2000";
   o["flow.solver.outer_iterations"] = "2";
@@ -70,6 +70,6 @@ void WaterFreeDecayStrong(benchmark::State& s) { CoupledSection(s, "ellipse_free
 BENCHMARK(AirStaggered)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(AirStrong)->Unit(benchmark::kMillisecond)->Iterations(50);
 BENCHMARK(Air20kStaggered2000)->Unit(benchmark::kMillisecond)->Iterations(20);
-BENCHMARK(Air20kStaggered2000OneOuter)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(Air20kStaggered2000TwoOuter)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(WaterFreeDecayStrong)->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_MAIN();

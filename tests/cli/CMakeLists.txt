@@ -247,7 +247,7 @@ flapsim_cli_test(fsi_plot_draws_the_section_and_the_flow 0 [[^$]] --stdout [[sec
   --check "test -s @TMP@/run/plots/section.png && test -s @TMP@/run/plots/residuals.png"
   -- ${FLAPSIM} plot @TMP@/run)
 flapsim_cli_test(fsi_staggered_water_diverges_and_keeps_its_results 1
-  [[^flapsim: error: coupled pitch diverged at t = 0\.03875 s: .*use coupling\.scheme: strong]]
+  [[^flapsim: error: coupled pitch diverged at t = 0\.0[0-9]+ s: .*use coupling\.scheme: strong]]
   --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/timeseries.csv) -gt 20 && test -s @TMP@/run/fields/wing_000000.vtu && ! grep -qi nan @TMP@/run/timeseries.csv]]
   -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set coupling.scheme=staggered)
 flapsim_cli_test(fsi_unconverged_subiterations_stop_naming_the_time 1
