@@ -609,10 +609,15 @@ def section_figure(series, results, window):
     if np.any(series["phi[rad]"]):
         axes[0].plot(t, np.degrees(series["phi[rad]"]), label="flap phi (stroke)")
     axes[0].set_ylabel("angle [deg]")
-    axes[1].plot(t, series["lift[N/m]"], label="lift")
-    axes[1].plot(t, series["drag[N/m]"], label="drag")
+    axes[1].plot(t, series["lift[N/m]"], label="lift (CFD)", color="C0")
+    axes[1].plot(t, series["drag[N/m]"], label="drag (CFD)", color="C1")
+    if "qs_lift[N/m]" in series:  # the QS loads along the same motion (Figs. 2.9-2.10)
+        axes[1].plot(t, series["qs_lift[N/m]"], "--", label="lift (QS)", color="C0")
+        axes[1].plot(t, series["qs_drag[N/m]"], "--", label="drag (QS)", color="C1")
     axes[1].set_ylabel("force [N/m]")
-    axes[2].plot(t, series["tau_hinge[N*m/m]"], label="fluid moment about the hinge")
+    axes[2].plot(t, series["tau_hinge[N*m/m]"], label="fluid moment about the hinge (CFD)", color="C2")
+    if "qs_tau_hinge[N*m/m]" in series:
+        axes[2].plot(t, series["qs_tau_hinge[N*m/m]"], "--", label="the same, QS", color="C2")
     if np.any(series["tau_actuator[N*m/m]"]):
         axes[2].plot(t, series["tau_actuator[N*m/m]"], label="pitch actuator")
     axes[2].set_ylabel("moment [N*m/m]")
@@ -620,6 +625,9 @@ def section_figure(series, results, window):
     axes[3].set_ylabel("power [W/m]")
     axes[3].set_xlabel("t [s]")
     for ax, key in zip(axes, (None, "mean_lift[N/m]", None, "mean_power[W/m]")):
+        if key == "mean_lift[N/m]" and "qs_mean_lift[N/m]" in results:
+            ax.axhline(results["qs_mean_lift[N/m]"], color="C0", ls=":", lw=0.8,
+                       label=f"QS cycle mean {results['qs_mean_lift[N/m]']:.4g}")
         if window is not None:
             ax.axvspan(window[0], window[1], color="0.92", zorder=0)
         if key is not None and key in results:

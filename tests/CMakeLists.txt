@@ -46,7 +46,7 @@ flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
 flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overset_flow.cpp cfd/fvm/test_immersed_boundary.cpp
   cfd/fvm/test_flow_cases.cpp cfd/fvm/test_flow_simulation.cpp)
 # Fluid-structure coupling (issue 12): the pitching section driven by the flow.
-flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_section_coupling.cpp)
+flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_section_coupling.cpp fsi/test_section_qs.cpp)
 target_link_libraries(flapsim_fsi_tests PRIVATE flapsim_fsi)
 # Linear solvers (own Krylov + ILU(0)/Jacobi, hypre BoomerAMG) against Eigen's sparse LU.
 flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp)

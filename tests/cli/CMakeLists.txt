@@ -238,7 +238,7 @@ set(FSI ${PROJECT_SOURCE_DIR}/cases/fsi)
 set(FSI_COARSE --set time.cycles=0.25 --set time.steps_per_cycle=120 --set flow.blocks.wing.generate.n_around=32
   --set flow.blocks.wing.generate.n_radial=16 --set flow.blocks.wing.generate.growth=1.3 --set output.every=15)
 flapsim_cli_test(fsi_passive_section_writes_the_run_directory 0 [[pitch oscillation|sub-iterations per step]]
-  --check [[head -1 @TMP@/run/timeseries.csv | grep -q '^t\[s\],phi\[rad\].*theta\[rad\].*lift\[N/m\].*tau_hinge\[N\*m/m\]' && test $(wc -l < @TMP@/run/timeseries.csv) -eq 32 && test $(wc -l < @TMP@/run/residuals.csv) -eq 31 && head -1 @TMP@/run/forces.csv | grep -q 'wing/wall_pressure_fx' && test -s @TMP@/run/wing.pvd && test $(ls @TMP@/run/fields | wc -l) -eq 3 && grep -q '"status": "ok"' @TMP@/run/summary.json && grep -q '"kind": "fsi"' @TMP@/run/summary.json && test -s @TMP@/run/case.yaml]]
+  --check [[head -1 @TMP@/run/timeseries.csv | grep -q '^t\[s\],phi\[rad\].*theta\[rad\].*lift\[N/m\].*tau_hinge\[N\*m/m\].*qs_lift\[N/m\].*qs_tau_hinge' && test $(wc -l < @TMP@/run/timeseries.csv) -eq 32 && test $(wc -l < @TMP@/run/residuals.csv) -eq 31 && head -1 @TMP@/run/forces.csv | grep -q 'wing/wall_pressure_fx' && test -s @TMP@/run/wing.pvd && test $(ls @TMP@/run/fields | wc -l) -eq 3 && grep -q '"status": "ok"' @TMP@/run/summary.json && grep -q '"kind": "fsi"' @TMP@/run/summary.json && test -s @TMP@/run/case.yaml]]
   -- ${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run ${FSI_COARSE})
 flapsim_cli_test(fsi_progress_names_step_cycle_pitch_and_time_left 0 [[^step +10/30  t = .* cycle 0\.08  pitch .* deg  sub-it  1 .* left [0-9]+ s$]]
   -- ${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run ${FSI_COARSE})

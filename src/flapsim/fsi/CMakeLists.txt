@@ -3,6 +3,7 @@
 add_library(flapsim_fsi
   pitching_section.cpp
   section_coupling.cpp
+  section_qs.cpp
   fsi_case.cpp
   io/fsi_run.cpp
 )

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "flapsim/aero/qs_coefficients.hpp"
 #include "flapsim/config/sections.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -127,6 +128,7 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
     out->finish();
   }
 
+  std::optional<Node> qs_node = root.optional_child("qs");
   const Node flow = root.child("flow");
   const std::string flow_file = config::resolve_path(base, flow.string("case"));
   fc.wing_block = flow.string("block");
@@ -164,6 +166,26 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
     for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;
     if (!found) throw ConfigError(fmt::format("{}: block '{}' has no patch '{}'", flow.where("patches"), fc.wing_block, p));
     fc.wing_parts.push_back(cfd::mesh::union_patch_name(fc.wing_block, p));
+  }
+  if (qs_node) {
+    // The wing tier's QS model on the section: a preset and coefficient overrides as in wing
+    // cases, the section's chord and pitch-axis position, the fluid of the flow case.
+    aero::QsModel model;
+    model.density = fc.flow.model.fluid.density;
+    if (qs_node->has("preset")) {
+      try {
+        model.coefficients = aero::qs_preset(qs_node->string("preset")).coefficients;
+      } catch (const ConfigError& e) {
+        qs_node->fail("preset", e.what());
+      }
+    }
+    config::parse_coefficients(*qs_node, model.coefficients);
+    const double chord = qs_node->quantity("chord", kLength, Bounds::positive());
+    const double hinge_from_le = qs_node->quantity_or("hinge_from_le", kLength, 0.0, Bounds::closed(0.0, chord));
+    const Vec3 le = vec2(qs_node->vector_or("leading_edge", kOne, 2, {0.0, 1.0}));
+    if (!(le.norm() > 0.0)) qs_node->fail("leading_edge", "must not be zero");
+    qs_node->finish();
+    fc.qs = make_section_qs(model, chord, hinge_from_le, le);
   }
   fc.resolved.values["flow"]["resolved"] = fc.flow.resolved.values;
   fc.resolved.values["derived"] = {{"time_step[s]", fc.time_step}, {"end_time[s]", fc.end_time},

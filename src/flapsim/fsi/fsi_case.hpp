@@ -4,11 +4,13 @@
 /// flapping profile of the wing tier), a flow case it moves in, the coupling scheme and the time
 /// span. Layout in docs/user-guide.md ("Coupled cases").
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flapsim/cfd/flow_case.hpp"
 #include "flapsim/fsi/section_coupling.hpp"
+#include "flapsim/fsi/section_qs.hpp"
 
 namespace flapsim::fsi {
 
@@ -29,6 +31,8 @@ struct FsiCase {
   double frequency = 0.0;          ///< of the flapping profile [Hz] (0: none), for cycle averages
   double skip_cycles = 1.0;        ///< cycles left out of the averages
   int output_every = 0;            ///< steps between field files; 0: the last only
+  /// QS loads evaluated along the run's own motion, side by side with the flow's (`qs:`).
+  std::optional<SectionQs> qs;
 };
 
 /// Loads a case; `--set` keys under `flow.` other than `flow.case`, `flow.block` and

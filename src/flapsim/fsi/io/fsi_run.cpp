@@ -1,5 +1,7 @@
 #include "flapsim/fsi/io/fsi_run.hpp"
 
+#include "flapsim/fsi/section_qs.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -63,7 +65,10 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&initial_pose, 1));
   SectionCoupling coupling(c.section, c.coupling, sim, block, c.wing_parts, init);
 
-  flapsim::io::CsvRecorder series(dir + "/timeseries.csv", kColumns);
+  std::vector<std::string> columns = kColumns;
+  if (c.qs)
+    for (const char* col : {"qs_lift[N/m]", "qs_drag[N/m]", "qs_tau_hinge[N*m/m]", "qs_alpha[rad]"}) columns.push_back(col);
+  flapsim::io::CsvRecorder series(dir + "/timeseries.csv", columns);
   std::vector<std::string> force_columns = {"t[s]"};
   for (const auto& p : c.wing_parts)
   {
@@ -78,6 +83,7 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   cfd::io::FlowFieldWriter fields(dir, sim);
 
   std::vector<double> t_hist, lift_hist, drag_hist, power_hist, theta_hist, theta_rel;
+  std::vector<double> qs_lift_hist, qs_drag_hist, qs_moment_hist, moment_hist;
   std::vector<double> row;
   auto record = [&](const CoupledStep& s) {
     const HingeMotion h = hinge_motion(c.section, s.time);
@@ -93,6 +99,17 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     row = {s.time, phi.value, phi.rate, h.position.x(), h.position.y(), s.state.theta, s.state.theta_dot, s.theta_ddot,
            lift, drag, s.force_fluid.x(), s.force_fluid.y(), s.moment_fluid, actuator, fh.x(), fh.y(), fh.dot(e),
            power, static_cast<double>(s.subiterations), s.residual};
+    if (c.qs) {
+      // The QS loads along this run's own motion (its θ, θ̇ and θ̈), side by side.
+      const SectionQsLoads q = section_qs_loads(*c.qs, c.section, s.time, s.state, s.theta_ddot);
+      const double q_lift = q.force_0.dot(e_lift);
+      const double q_drag = phi.rate == 0.0 ? 0.0 : -q.force_0.dot(e) * (phi.rate > 0.0 ? 1.0 : -1.0);
+      row.insert(row.end(), {q_lift, q_drag, q.moment_hinge, q.alpha});
+      qs_lift_hist.push_back(q_lift);
+      qs_drag_hist.push_back(q_drag);
+      qs_moment_hist.push_back(q.moment_hinge);
+      moment_hist.push_back(s.moment_fluid);
+    }
     series.write(row);
     row = {s.time};
     for (const auto& p : c.wing_parts) {
@@ -145,6 +162,23 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
           if (t_hist[i] >= w0 - 1e-12) lo = std::min(lo, theta_hist[i]), hi = std::max(hi, theta_hist[i]);
         j["pitch_amplitude[rad]"] = 0.5 * (hi - lo);
         j["pitch_mean[rad]"] = 0.5 * (hi + lo);
+        if (c.qs) {
+          // QS along the same motion, and how far it is from the flow (QS - CFD).
+          const double ql = window_mean(t_hist, qs_lift_hist, w0), qd = window_mean(t_hist, qs_drag_hist, w0);
+          j["qs_mean_lift[N/m]"] = ql;
+          j["qs_mean_drag[N/m]"] = qd;
+          j["qs_minus_cfd_mean_lift[%]"] = 100.0 * (ql / j["mean_lift[N/m]"].get<double>() - 1.0);
+          j["qs_minus_cfd_mean_drag[%]"] = 100.0 * (qd / j["mean_drag[N/m]"].get<double>() - 1.0);
+          double m_rms = 0.0, d_rms = 0.0;
+          long n = 0;
+          for (std::size_t i = 0; i < t_hist.size(); ++i)
+            if (t_hist[i] >= w0 - 1e-12) {
+              m_rms += moment_hist[i] * moment_hist[i];
+              d_rms += (qs_moment_hist[i] - moment_hist[i]) * (qs_moment_hist[i] - moment_hist[i]);
+              ++n;
+            }
+          if (n > 0 && m_rms > 0.0) j["qs_hinge_moment_rms_difference[%]"] = 100.0 * std::sqrt(d_rms / m_rms);
+        }
       }
     }
     // The pitch's own oscillation (free decay): from its zero crossings about the rest angle.
