@@ -7,6 +7,7 @@
 
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 
 namespace flapsim::cfd {
 
@@ -16,9 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 bool prescribed_moving(const OversetBlockInput& b) {
   return !b.motion.is_static() || static_cast<bool>(b.deformation);

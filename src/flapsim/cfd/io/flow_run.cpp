@@ -14,6 +14,7 @@
 #include "flapsim/cfd/mesh/mesh_union.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 
 namespace flapsim::cfd::io {
 
@@ -24,9 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::ofstream open_csv(const fs::path& p) {
   std::ofstream out(p);

@@ -8,15 +8,13 @@
 #include <fmt/format.h>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 
 namespace flapsim::cfd::overset {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {

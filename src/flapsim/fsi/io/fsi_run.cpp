@@ -11,6 +11,7 @@
 #include "flapsim/cfd/fvm/forces.hpp"
 #include "flapsim/cfd/io/flow_fields.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 #include "flapsim/io/csv_recorder.hpp"
 #include "flapsim/io/run_directory.hpp"
 
@@ -21,7 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Trapezoidal mean of y over the samples with t >= t0.
 double window_mean(const std::vector<double>& t, const std::vector<double>& y, double t0) {
