@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -62,8 +63,19 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   for (std::size_t b = 0; b < c.flow.blocks.size(); ++b)
     if (c.flow.blocks[b].name == c.wing_block) block = static_cast<int>(b);
   const cfd::BlockPose initial_pose{block, section_pose(c.section, t0, init.theta)};
-  cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&initial_pose, 1));
-  SectionCoupling coupling(c.section, c.coupling, sim, block, c.wing_parts, init);
+  // Building the flow (meshes, assembly, the first loads) can fail too: the summary says so.
+  std::unique_ptr<cfd::FlowSimulation> sim_ptr;
+  std::unique_ptr<SectionCoupling> coupling_ptr;
+  try {
+    sim_ptr = std::make_unique<cfd::FlowSimulation>(c.flow, std::vector<std::string>{c.wing_block},
+                                                    std::span<const cfd::BlockPose>(&initial_pose, 1));
+    coupling_ptr = std::make_unique<SectionCoupling>(c.section, c.coupling, *sim_ptr, block, c.wing_parts, init);
+  } catch (const Error& e) {
+    flapsim::io::write_summary(dir, summary_of("failed", e.what()));
+    throw;
+  }
+  cfd::FlowSimulation& sim = *sim_ptr;
+  SectionCoupling& coupling = *coupling_ptr;
 
   std::vector<std::string> columns = kColumns;
   if (c.qs)
