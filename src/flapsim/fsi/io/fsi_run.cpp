@@ -41,6 +41,147 @@ const std::vector<std::string> kColumns = {
     "theta_ddot[rad/s^2]", "lift[N/m]", "drag[N/m]", "force_x[N/m]", "force_y[N/m]", "tau_hinge[N*m/m]",
     "tau_actuator[N*m/m]", "hinge_force_x[N/m]", "hinge_force_y[N/m]", "drive_force[N/m]", "power[W/m]",
     "subiterations[1]", "coupling_residual[rad]"};
+const std::vector<std::string> kQsColumns = {"qs_lift[N/m]", "qs_drag[N/m]", "qs_tau_hinge[N*m/m]", "qs_alpha[rad]"};
+
+// What the cycle averages need of every recorded step.
+struct SectionHistory {
+  std::vector<double> t, lift, drag, power, theta, moment;
+  std::vector<double> qs_lift, qs_drag, qs_moment;  // with `qs:` only
+};
+
+// Lift normal to the stroke (the stroke direction turned +90 deg) and drag against the stroke
+// velocity (zero at rest).
+std::pair<double, double> lift_drag(const Vec3& force, const Vec3& e_stroke, double phi_rate) {
+  const Vec3 e_lift(-e_stroke.y(), e_stroke.x(), 0.0);
+  const double drag = phi_rate == 0.0 ? 0.0 : -force.dot(e_stroke) * (phi_rate > 0.0 ? 1.0 : -1.0);
+  return {force.dot(e_lift), drag};
+}
+
+// The CSV files of a coupled run and the history of what they hold.
+class SectionRecorder {
+ public:
+  SectionRecorder(const std::string& dir, const FsiCase& c)
+      : c_(c),
+        series_(dir + "/timeseries.csv", columns(c)),
+        forces_(dir + "/forces.csv", force_columns(c)),
+        residuals_(dir + "/residuals.csv",
+                   {"step[1]", "time[s]", "subiterations[1]", "outer_iterations[1]", "momentum_x[1]",
+                    "momentum_y[1]", "continuity[1]", "divergence_rms[1/s]", "pressure_linear_iterations[1]",
+                    "flow_time[s]", "coupling_time[s]"}) {}
+
+  void record(const CoupledStep& s, const cfd::FlowSimulation& sim) {
+    const SectionModel& m = c_.section;
+    const HingeMotion h = hinge_motion(m, s.time);
+    const control::AngleSample phi = m.stroke_radius > 0.0 ? m.flap.evaluate(s.time) : control::AngleSample{};
+    const auto [lift, drag] = lift_drag(s.force_fluid, m.stroke_direction, phi.rate);
+    const Vec3 fh = hinge_force(m, s.time, s.state, s.theta_ddot, s.force_fluid);
+    const double power = fh.dot(h.velocity);
+    const double actuator = pitch_actuator_moment(m, s.time, s.state, s.theta_ddot, s.moment_fluid);
+    row_ = {s.time, phi.value, phi.rate, h.position.x(), h.position.y(), s.state.theta, s.state.theta_dot,
+            s.theta_ddot, lift, drag, s.force_fluid.x(), s.force_fluid.y(), s.moment_fluid, actuator, fh.x(), fh.y(),
+            fh.dot(m.stroke_direction), power, static_cast<double>(s.subiterations), s.residual};
+    if (c_.qs) {
+      // The QS loads along this run's own motion (its θ, θ̇ and θ̈), side by side.
+      const SectionQsLoads q = section_qs_loads(*c_.qs, m, s.time, s.state, s.theta_ddot);
+      const auto [q_lift, q_drag] = lift_drag(q.force_0, m.stroke_direction, phi.rate);
+      row_.insert(row_.end(), {q_lift, q_drag, q.moment_hinge, q.alpha});
+      h_.qs_lift.push_back(q_lift);
+      h_.qs_drag.push_back(q_drag);
+      h_.qs_moment.push_back(q.moment_hinge);
+    }
+    series_.write(row_);
+    row_ = {s.time};
+    for (const auto& p : c_.wing_parts) {
+      const cfd::Loads l = sim.loads(p, h.position);
+      row_.insert(row_.end(), {l.pressure.x(), l.pressure.y(), l.viscous.x(), l.viscous.y(), l.moment.z()});
+    }
+    forces_.write(row_);
+    h_.t.push_back(s.time);
+    h_.lift.push_back(lift);
+    h_.drag.push_back(drag);
+    h_.power.push_back(power);
+    h_.theta.push_back(s.state.theta);
+    h_.moment.push_back(s.moment_fluid);
+  }
+
+  void residual(long step, const CoupledStep& s) {
+    const auto& r = s.flow.flow;
+    residuals_.write({static_cast<double>(step), s.time, static_cast<double>(s.subiterations),
+                      static_cast<double>(r.outer_iterations), r.momentum_residual[0], r.momentum_residual[1],
+                      r.continuity_residual, r.divergence_rms, static_cast<double>(r.pressure_iterations),
+                      s.flow.flow_seconds, s.coupling_seconds});
+  }
+
+  void flush() {
+    series_.flush();
+    forces_.flush();
+    residuals_.flush();
+  }
+  const SectionHistory& history() const { return h_; }
+
+ private:
+  static std::vector<std::string> columns(const FsiCase& c) {
+    std::vector<std::string> cols = kColumns;
+    if (c.qs) cols.insert(cols.end(), kQsColumns.begin(), kQsColumns.end());
+    return cols;
+  }
+  static std::vector<std::string> force_columns(const FsiCase& c) {
+    std::vector<std::string> cols = {"t[s]"};
+    for (const auto& p : c.wing_parts)
+      for (const char* q : {"pressure_fx[N/m]", "pressure_fy[N/m]", "viscous_fx[N/m]", "viscous_fy[N/m]", "mz_hinge[N*m/m]"})
+        cols.push_back(fmt::format("{}_{}", p, q));
+    return cols;
+  }
+
+  const FsiCase& c_;
+  flapsim::io::CsvRecorder series_, forces_, residuals_;
+  SectionHistory h_;
+  std::vector<double> row_;
+};
+
+// Cycle averages over the whole cycles after skip_cycles, QS against CFD, and the pitch's own
+// oscillation frequency (free decay: from its zero crossings about the rest angle).
+nlohmann::json cycle_results(const FsiCase& c, const SectionHistory& h, double t0, double t_end) {
+  nlohmann::json j = nlohmann::json::object();
+  const double period = c.frequency > 0.0 ? 1.0 / c.frequency : 0.0;
+  if (period > 0.0) {
+    const double cycles = std::floor((t_end - t0) / period + 1e-9) - c.skip_cycles;
+    if (cycles >= 1.0) {
+      const double w0 = t_end - cycles * period;
+      const auto in_window = [&](std::size_t i) { return h.t[i] >= w0 - 1e-12; };
+      j["averaging_window[s]"] = {w0, t_end};
+      j["averaged_cycles"] = cycles;
+      const double lift = window_mean(h.t, h.lift, w0), drag = window_mean(h.t, h.drag, w0);
+      j["mean_lift[N/m]"] = lift;
+      j["mean_drag[N/m]"] = drag;
+      j["mean_power[W/m]"] = window_mean(h.t, h.power, w0);
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::size_t i = 0; i < h.t.size(); ++i)
+        if (in_window(i)) lo = std::min(lo, h.theta[i]), hi = std::max(hi, h.theta[i]);
+      j["pitch_amplitude[rad]"] = 0.5 * (hi - lo);
+      j["pitch_mean[rad]"] = 0.5 * (hi + lo);
+      if (c.qs) {
+        const double ql = window_mean(h.t, h.qs_lift, w0), qd = window_mean(h.t, h.qs_drag, w0);
+        j["qs_mean_lift[N/m]"] = ql;
+        j["qs_mean_drag[N/m]"] = qd;
+        j["qs_minus_cfd_mean_lift[%]"] = 100.0 * (ql / lift - 1.0);
+        j["qs_minus_cfd_mean_drag[%]"] = 100.0 * (qd / drag - 1.0);
+        double m2 = 0.0, d2 = 0.0;
+        for (std::size_t i = 0; i < h.t.size(); ++i)
+          if (in_window(i)) {
+            m2 += h.moment[i] * h.moment[i];
+            d2 += (h.qs_moment[i] - h.moment[i]) * (h.qs_moment[i] - h.moment[i]);
+          }
+        if (m2 > 0.0) j["qs_hinge_moment_rms_difference[%]"] = 100.0 * std::sqrt(d2 / m2);
+      }
+    }
+  }
+  std::vector<double> theta_rel(h.theta.size());
+  for (std::size_t i = 0; i < h.theta.size(); ++i) theta_rel[i] = h.theta[i] - c.section.rest_angle;
+  const double f = cfd::fvm::dominant_frequency(h.t, theta_rel);
+  if (f > 0.0) j["pitch_frequency[Hz]"] = f;
+  return j;
+}
 
 }  // namespace
 
@@ -77,144 +218,38 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   cfd::FlowSimulation& sim = *sim_ptr;
   SectionCoupling& coupling = *coupling_ptr;
 
-  std::vector<std::string> columns = kColumns;
-  if (c.qs)
-    for (const char* col : {"qs_lift[N/m]", "qs_drag[N/m]", "qs_tau_hinge[N*m/m]", "qs_alpha[rad]"}) columns.push_back(col);
-  flapsim::io::CsvRecorder series(dir + "/timeseries.csv", columns);
-  std::vector<std::string> force_columns = {"t[s]"};
-  for (const auto& p : c.wing_parts)
-  {
-    for (const char* q : {"pressure_fx[N/m]", "pressure_fy[N/m]", "viscous_fx[N/m]", "viscous_fy[N/m]", "mz_hinge[N*m/m]"})
-      force_columns.push_back(fmt::format("{}_{}", p, q));
-  }
-  flapsim::io::CsvRecorder forces(dir + "/forces.csv", force_columns);
-  flapsim::io::CsvRecorder residuals(
-      dir + "/residuals.csv",
-      {"step[1]", "time[s]", "subiterations[1]", "outer_iterations[1]", "momentum_x[1]", "momentum_y[1]",
-       "continuity[1]", "divergence_rms[1/s]", "pressure_linear_iterations[1]", "flow_time[s]", "coupling_time[s]"});
+  SectionRecorder recorder(dir, c);
   cfd::io::FlowFieldWriter fields(dir, sim);
-
-  std::vector<double> t_hist, lift_hist, drag_hist, power_hist, theta_hist, theta_rel;
-  std::vector<double> qs_lift_hist, qs_drag_hist, qs_moment_hist, moment_hist;
-  std::vector<double> row;
-  auto record = [&](const CoupledStep& s) {
-    const HingeMotion h = hinge_motion(c.section, s.time);
-    const control::AngleSample phi = c.section.stroke_radius > 0.0 ? c.section.flap.evaluate(s.time) : control::AngleSample{};
-    const Vec3 e = c.section.stroke_direction;
-    const Vec3 e_lift(-e.y(), e.x(), 0.0);  // the stroke direction turned +90 deg
-    const double lift = s.force_fluid.dot(e_lift);
-    // Drag opposes the stroke velocity (zero at rest).
-    const double drag = phi.rate == 0.0 ? 0.0 : -s.force_fluid.dot(e) * (phi.rate > 0.0 ? 1.0 : -1.0);
-    const Vec3 fh = hinge_force(c.section, s.time, s.state, s.theta_ddot, s.force_fluid);
-    const double power = fh.dot(h.velocity);
-    const double actuator = pitch_actuator_moment(c.section, s.time, s.state, s.theta_ddot, s.moment_fluid);
-    row = {s.time, phi.value, phi.rate, h.position.x(), h.position.y(), s.state.theta, s.state.theta_dot, s.theta_ddot,
-           lift, drag, s.force_fluid.x(), s.force_fluid.y(), s.moment_fluid, actuator, fh.x(), fh.y(), fh.dot(e),
-           power, static_cast<double>(s.subiterations), s.residual};
-    if (c.qs) {
-      // The QS loads along this run's own motion (its θ, θ̇ and θ̈), side by side.
-      const SectionQsLoads q = section_qs_loads(*c.qs, c.section, s.time, s.state, s.theta_ddot);
-      const double q_lift = q.force_0.dot(e_lift);
-      const double q_drag = phi.rate == 0.0 ? 0.0 : -q.force_0.dot(e) * (phi.rate > 0.0 ? 1.0 : -1.0);
-      row.insert(row.end(), {q_lift, q_drag, q.moment_hinge, q.alpha});
-      qs_lift_hist.push_back(q_lift);
-      qs_drag_hist.push_back(q_drag);
-      qs_moment_hist.push_back(q.moment_hinge);
-      moment_hist.push_back(s.moment_fluid);
-    }
-    series.write(row);
-    row = {s.time};
-    for (const auto& p : c.wing_parts) {
-      const cfd::Loads l = sim.loads(p, h.position);
-      row.insert(row.end(), {l.pressure.x(), l.pressure.y(), l.viscous.x(), l.viscous.y(), l.moment.z()});
-    }
-    forces.write(row);
-    t_hist.push_back(s.time);
-    lift_hist.push_back(lift);
-    drag_hist.push_back(drag);
-    power_hist.push_back(power);
-    theta_hist.push_back(s.state.theta);
-    theta_rel.push_back(s.state.theta - c.section.rest_angle);
-  };
-
   const long n_steps = std::lround((c.end_time - t0) / c.time_step);
   const double period = c.frequency > 0.0 ? 1.0 / c.frequency : 0.0;
   long step = 0;
   double flow_total = 0.0, coupling_total = 0.0;
   long subiterations_total = 0;
-  auto write_residual = [&](const CoupledStep& s) {
-    const auto& r = s.flow.flow;
-    residuals.write({static_cast<double>(step), s.time, static_cast<double>(s.subiterations),
-                     static_cast<double>(r.outer_iterations), r.momentum_residual[0], r.momentum_residual[1],
-                     r.continuity_residual, r.divergence_rms, static_cast<double>(r.pressure_iterations),
-                     s.flow.flow_seconds, s.coupling_seconds});
-  };
-  auto results = [&]() {
-    nlohmann::json j;
-    j["steps"] = step;
-    j["time[s]"] = coupling.current().time;
-    j["subiterations_mean"] = step > 0 ? static_cast<double>(subiterations_total) / static_cast<double>(step) : 0.0;
-    j["time_flow_s"] = flow_total;
-    j["time_coupling_s"] = coupling_total;
-    if (flow_total + coupling_total > 0.0) j["coupling_fraction"] = coupling_total / (flow_total + coupling_total);
-    j["cells"] = sim.mesh().n_cells();
-    // Cycle averages over whole cycles after skip_cycles.
-    if (period > 0.0) {
-      const double t_end = coupling.current().time;
-      const double cycles = std::floor((t_end - t0) / period + 1e-9) - c.skip_cycles;
-      if (cycles >= 1.0) {
-        const double w0 = t_end - cycles * period;
-        j["averaging_window[s]"] = {w0, t_end};
-        j["averaged_cycles"] = cycles;
-        j["mean_lift[N/m]"] = window_mean(t_hist, lift_hist, w0);
-        j["mean_drag[N/m]"] = window_mean(t_hist, drag_hist, w0);
-        j["mean_power[W/m]"] = window_mean(t_hist, power_hist, w0);
-        double lo = INFINITY, hi = -INFINITY;
-        for (std::size_t i = 0; i < t_hist.size(); ++i)
-          if (t_hist[i] >= w0 - 1e-12) lo = std::min(lo, theta_hist[i]), hi = std::max(hi, theta_hist[i]);
-        j["pitch_amplitude[rad]"] = 0.5 * (hi - lo);
-        j["pitch_mean[rad]"] = 0.5 * (hi + lo);
-        if (c.qs) {
-          // QS along the same motion, and how far it is from the flow (QS - CFD).
-          const double ql = window_mean(t_hist, qs_lift_hist, w0), qd = window_mean(t_hist, qs_drag_hist, w0);
-          j["qs_mean_lift[N/m]"] = ql;
-          j["qs_mean_drag[N/m]"] = qd;
-          j["qs_minus_cfd_mean_lift[%]"] = 100.0 * (ql / j["mean_lift[N/m]"].get<double>() - 1.0);
-          j["qs_minus_cfd_mean_drag[%]"] = 100.0 * (qd / j["mean_drag[N/m]"].get<double>() - 1.0);
-          double m_rms = 0.0, d_rms = 0.0;
-          long n = 0;
-          for (std::size_t i = 0; i < t_hist.size(); ++i)
-            if (t_hist[i] >= w0 - 1e-12) {
-              m_rms += moment_hist[i] * moment_hist[i];
-              d_rms += (qs_moment_hist[i] - moment_hist[i]) * (qs_moment_hist[i] - moment_hist[i]);
-              ++n;
-            }
-          if (n > 0 && m_rms > 0.0) j["qs_hinge_moment_rms_difference[%]"] = 100.0 * std::sqrt(d_rms / m_rms);
-        }
-      }
-    }
-    // The pitch's own oscillation (free decay): from its zero crossings about the rest angle.
-    const double f = cfd::fvm::dominant_frequency(t_hist, theta_rel);
-    if (f > 0.0) j["pitch_frequency[Hz]"] = f;
-    return j;
-  };
   auto finish = [&](const std::string& status, const std::string& message) {
+    recorder.flush();
     nlohmann::json s = summary_of(status, message);
-    s["results"] = results();
+    nlohmann::json& r = s["results"] = cycle_results(c, recorder.history(), t0, coupling.current().time);
+    r["steps"] = step;
+    r["time[s]"] = coupling.current().time;
+    r["subiterations_mean"] = step > 0 ? static_cast<double>(subiterations_total) / static_cast<double>(step) : 0.0;
+    r["time_flow_s"] = flow_total;
+    r["time_coupling_s"] = coupling_total;
+    if (flow_total + coupling_total > 0.0) r["coupling_fraction"] = coupling_total / (flow_total + coupling_total);
+    r["cells"] = sim.mesh().n_cells();
     flapsim::io::write_summary(dir, s);
     return s;
   };
 
   fields.write(0, t0);
-  record(coupling.current());
+  recorder.record(coupling.current(), sim);
   try {
     for (step = 1; step <= n_steps; ++step) {
       const CoupledStep& s = coupling.step(c.time_step);
       flow_total += s.flow.flow_seconds;
       coupling_total += s.coupling_seconds;
       subiterations_total += s.subiterations;
-      record(s);
-      write_residual(s);
+      recorder.record(s, sim);
+      recorder.residual(step, s);
       if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) fields.write(step, s.time);
       if (progress) {
         const double elapsed = seconds_since(wall_start);
@@ -230,9 +265,6 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     --step;
   } catch (const Error& e) {
     --step;
-    series.flush();
-    forces.flush();
-    residuals.flush();
     try {
       fields.write(step + 1, sim.time());  // the last fields (finite: the solver keeps the last finite iterate)
     } catch (const Error&) {
@@ -240,9 +272,6 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     finish("failed", e.what());
     throw;
   }
-  series.flush();
-  forces.flush();
-  residuals.flush();
   return finish("ok", "");
 }
 
