@@ -269,3 +269,6 @@ flapsim_cli_test(fsi_unknown_patch_is_named 1 [[flow\.patches: block 'wing' has 
 flapsim_cli_test(fsi_non_physical_inertia_is_named 1 [[section\.inertia: non-physical value -1 kg\*m]]
   -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set section.inertia=-1)
 flapsim_cli_test(help_lists_fsi 0 [[^$]] --stdout [[^ +fsi +]] -- ${FLAPSIM} --help)
+flapsim_cli_test(cfd_flapping_plate_wing_3d_runs_on_overset_grids 0 [[grid motion and overset assembly: [0-9.]+ % of the run time]]
+  --check [[test -s @TMP@/run/wing.pvd && test $(wc -l < @TMP@/run/forces.csv) -eq 4 && grep -q '"status": "ok"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} cfd ${CFD}/flapping_plate_wing_3d.yaml --out @TMP@/run --set time.end=0.04 --set solver.outer_iterations=8)
