@@ -272,3 +272,8 @@ flapsim_cli_test(help_lists_fsi 0 [[^$]] --stdout [[^ +fsi +]] -- ${FLAPSIM} --h
 flapsim_cli_test(cfd_flapping_plate_wing_3d_runs_on_overset_grids 0 [[grid motion and overset assembly: [0-9.]+ % of the run time]]
   --check [[test -s @TMP@/run/wing.pvd && test $(wc -l < @TMP@/run/forces.csv) -eq 4 && grep -q '"status": "ok"' @TMP@/run/summary.json]]
   -- ${FLAPSIM} cfd ${CFD}/flapping_plate_wing_3d.yaml --out @TMP@/run --set time.end=0.04 --set solver.outer_iterations=8)
+flapsim_cli_test(cfd_failed_assembly_mid_run_names_the_time_and_keeps_results 1
+  [[^flapsim: error: .*flapping_plate_wing_3d\.yaml: moving the blocks to t = 0\.12 s: overset assembly: .*orphan]]
+  --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && grep -q '"steps": 5' @TMP@/run/summary.json && test -s @TMP@/run/fields/wing_000005.vtu && test $(wc -l < @TMP@/run/forces.csv) -eq 7]]
+  -- ${FLAPSIM} cfd ${CFD}/flapping_plate_wing_3d.yaml --out @TMP@/run --set time.end=0.5 --set solver.outer_iterations=2
+     --set blocks.wing.motion.flap.amplitude=80deg)

@@ -240,13 +240,10 @@ StepReport FlowSimulation::advance(double t_new, double dt, std::span<const Bloc
       for (const auto& bm : im.meshes) p.push_back(bm.points());
       return p;
     }();
-    try {
-      place_blocks(t_new, poses);
-      std::vector<Vec3> all;
-      for (const auto& bm : im.meshes) all.insert(all.end(), bm.points().begin(), bm.points().end());
-      motion = fvm::move_mesh(im.join.mesh, std::move(all), dt);
-    } catch (...) {
-      // The union refused the motion (an inverted cell): the blocks go back where they were.
+    const std::vector<Vec3> old_union_points = im.join.mesh.points();
+    // A refused motion (an inverted cell) or a failed assembly (orphans: a block left its parent)
+    // puts the blocks back where they were, so that the simulation is unchanged.
+    auto put_back = [&] {
       for (std::size_t b = 0; b < im.meshes.size(); ++b) {
         im.meshes[b].move_points(old_block_points[b]);
         if (im.grid) {
@@ -254,10 +251,28 @@ StepReport FlowSimulation::advance(double t_new, double dt, std::span<const Bloc
           else im.grid->set_pose(static_cast<int>(b), old_poses[b]);
         }
       }
+      if (im.join.mesh.points() != old_union_points) im.join.mesh.move_points(old_union_points);
       poses_ = old_poses;
+      if (im.grid) {
+        try {
+          im.grid->assemble(case_.assembly, im.assembly);  // the assembly of the placement kept
+        } catch (const MeshError&) {
+        }
+      }
+    };
+    try {
+      place_blocks(t_new, poses);
+      std::vector<Vec3> all;
+      for (const auto& bm : im.meshes) all.insert(all.end(), bm.points().begin(), bm.points().end());
+      motion = fvm::move_mesh(im.join.mesh, std::move(all), dt);
+      assemble(old_poses, dt);
+    } catch (const MeshError& e) {
+      put_back();
+      throw MeshError(fmt::format("{}: moving the blocks to t = {:.6g} s: {}", case_.file, t_new, e.what()));
+    } catch (...) {
+      put_back();
       throw;
     }
-    assemble(old_poses, dt);
     r.motion_assembly_seconds = seconds_since(t0);
   } else if (!poses.empty()) {
     throw ConfigError(fmt::format("{}: poses given for a simulation without driven blocks", case_.file));

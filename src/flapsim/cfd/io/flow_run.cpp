@@ -220,9 +220,11 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
                                report.momentum_residual[1], report.continuity_residual));
       }
     }
-  } catch (const SimulationError& e) {
+  } catch (const Error& e) {
+    // Divergence, a refused motion or a failed assembly: the fields of the last step that
+    // finished (the simulation is left there) and a failed summary.
     residuals.flush();
-    output(steady ? it : state.step);  // the last finite fields
+    output(steady ? it : state.step);
     summary["error"] = e.what();
     finish_summary("failed", report);
     throw;
