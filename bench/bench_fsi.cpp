@@ -52,15 +52,16 @@ const std::map<std::string, std::string> k20k = {{"flow.blocks.wing.generate.n_a
 
 void AirStaggered(benchmark::State& s) { CoupledSection(s, "passive_section_air.yaml", {}); }
 void AirStrong(benchmark::State& s) { CoupledSection(s, "passive_section_air.yaml", {{"coupling.scheme", "strong"}}); }
+// (emplace, not operator[] = "...": GCC 12 reports a false -Wrestrict for the string assignment.)
 void Air20kStaggered2000(benchmark::State& s) {
   auto o = k20k;
-  o["time.steps_per_cycle"] = "2000";
+  o.emplace("time.steps_per_cycle", "2000");
   CoupledSection(s, "passive_section_air.yaml", o);
 }
 void Air20kStaggered2000TwoOuter(benchmark::State& s) {
   auto o = k20k;
-  o["time.steps_per_cycle"] = "2000";
-  o["flow.solver.outer_iterations"] = "2";
+  o.emplace("time.steps_per_cycle", "2000");
+  o.emplace("flow.solver.outer_iterations", "2");
   CoupledSection(s, "passive_section_air.yaml", o);
 }
 void WaterFreeDecayStrong(benchmark::State& s) { CoupledSection(s, "ellipse_free_decay.yaml", {}); }
