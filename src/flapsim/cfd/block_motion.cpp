@@ -75,24 +75,19 @@ bool BlockMotion::is_static() const {
   return (s.stroke_radius == 0.0 || profile_static(s.flap)) && (!s.pitch || profile_static(*s.pitch));
 }
 
-Vec3 BlockMotion::angular_velocity(double t) const {
-  if (const auto* h = harmonic()) return harmonic_rate(h->angle, t) * h->axis;
+// ω and ω̇ of any kind of motion.
+std::pair<Vec3, Vec3> BlockMotion::rates(double t) const {
+  if (const auto* h = harmonic()) return {harmonic_rate(h->angle, t) * h->axis, harmonic_accel(h->angle, t) * h->axis};
   if (const auto* f = std::get_if<FlappingMotion>(&kind_)) {
     Vec3 w, wd;
     flapping_rates(*f, t, w, wd);
-    return w;
+    return {w, wd};
   }
-  return sample(std::get<PlungePitchMotion>(kind_).pitch, t).rate * Vec3::UnitZ();
+  const auto th = sample(std::get<PlungePitchMotion>(kind_).pitch, t);
+  return {th.rate * Vec3::UnitZ(), th.accel * Vec3::UnitZ()};
 }
 
-Vec3 BlockMotion::angular_acceleration(double t) const {
-  if (const auto* h = harmonic()) return harmonic_accel(h->angle, t) * h->axis;
-  if (const auto* f = std::get_if<FlappingMotion>(&kind_)) {
-    Vec3 w, wd;
-    flapping_rates(*f, t, w, wd);
-    return wd;
-  }
-  return sample(std::get<PlungePitchMotion>(kind_).pitch, t).accel * Vec3::UnitZ();
-}
+Vec3 BlockMotion::angular_velocity(double t) const { return rates(t).first; }
+Vec3 BlockMotion::angular_acceleration(double t) const { return rates(t).second; }
 
 }  // namespace flapsim::cfd

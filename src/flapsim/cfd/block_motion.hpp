@@ -8,6 +8,7 @@
 /// Frames: F0 the case's coordinates; axes and points are given as meshed (reference
 /// configuration). The block's pose maps reference points to F0: x = pivot + t + R (x_ref - pivot).
 #include <optional>
+#include <utility>
 #include <variant>
 
 #include "flapsim/cfd/mesh/motion.hpp"
@@ -64,6 +65,7 @@ class BlockMotion {
   const mesh::PrescribedRigidMotion* harmonic() const { return std::get_if<mesh::PrescribedRigidMotion>(&kind_); }
 
  private:
+  std::pair<Vec3, Vec3> rates(double t) const;
   Kind kind_;
 };
 

@@ -314,18 +314,22 @@ Loads FlowSimulation::loads(std::span<const std::string> body, const Vec3& point
   return sum;
 }
 
-double FlowSimulation::pressure_at(const Vec3& x) const {
+std::vector<double> FlowSimulation::pressure_at(std::span<const Vec3> points) const {
   const mesh::Mesh& m = impl_->join.mesh;
   const auto grad_p = impl_->solver->pressure_gradient(state_);
   const auto& cp = impl_->solver->overset();
-  Index best = -1;
-  double d_best = INFINITY;
-  for (Index cell = 0; cell < m.n_cells(); ++cell) {
-    if (!cp.empty() && cp.hidden(cell)) continue;
-    const double d = (m.cell_centroid(cell) - x).squaredNorm();
-    if (d < d_best) d_best = d, best = cell;
+  std::vector<double> p;
+  for (const Vec3& x : points) {
+    Index best = -1;
+    double d_best = INFINITY;
+    for (Index cell = 0; cell < m.n_cells(); ++cell) {
+      if (!cp.empty() && cp.hidden(cell)) continue;
+      const double d = (m.cell_centroid(cell) - x).squaredNorm();
+      if (d < d_best) d_best = d, best = cell;
+    }
+    p.push_back(state_.pressure[best] + grad_p[best].dot(x - m.cell_centroid(best)));
   }
-  return state_.pressure[best] + grad_p[best].dot(x - m.cell_centroid(best));
+  return p;
 }
 
 FlowSimulation::Snapshot FlowSimulation::save() {

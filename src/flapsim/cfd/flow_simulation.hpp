@@ -98,8 +98,9 @@ class FlowSimulation {
   Loads loads(std::span<const std::string> body, const mesh::Vec3& point_0) const;
   /// Loads on one patch or immersed block.
   Loads loads(const std::string& part, const mesh::Vec3& point_0) const;
-  /// Pressure at a point: linear reconstruction from the nearest computed (not hidden) cell.
-  double pressure_at(const mesh::Vec3& x_0) const;
+  /// Pressure at points: linear reconstruction from the nearest computed (not hidden) cell (one
+  /// gradient evaluation for all of them).
+  std::vector<double> pressure_at(std::span<const mesh::Vec3> x_0) const;
 
   /// The complete state; restore() returns the simulation to it exactly: the steps after a
   /// restore repeat those after the save to the last bit. (Saving restarts the linear solvers'

@@ -1,15 +1,13 @@
 #include "flapsim/fsi/section_coupling.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 
 namespace flapsim::fsi {
-
-using Clock = std::chrono::steady_clock;
 
 // The pitch ODE in the form integrate::extrapolated_rk4_step takes: load(t_n, y_n) is the flow's
 // moment at the start of the step, derivative() the pitch equation for a given moment.
@@ -38,13 +36,15 @@ SectionCoupling::SectionCoupling(const SectionModel& model, CouplingSettings set
     const auto p = model.pitch->evaluate(current_.time);
     current_.state = {p.value, p.rate};
   }
-  measure(current_);
+  measure(current_, hinge_loads(current_.time));
 }
 
 // Loads on the section at its current placement, and the pitch acceleration they give.
-void SectionCoupling::measure(CoupledStep& s) const {
-  const Vec3 hinge = hinge_motion(model_, s.time).position;
-  const cfd::Loads l = sim_.loads(parts_, hinge);
+cfd::Loads SectionCoupling::hinge_loads(double t) const {
+  return sim_.loads(parts_, hinge_motion(model_, t).position);
+}
+
+void SectionCoupling::measure(CoupledStep& s, const cfd::Loads& l) const {
   s.moment_fluid = l.moment.z();
   s.force_fluid = l.total();
   s.theta_ddot = model_.pitch ? model_.pitch->evaluate(s.time).accel
@@ -77,15 +77,17 @@ SectionState SectionCoupling::implicit_step(double t_new, double dt, double mome
 }
 
 CoupledStep SectionCoupling::step(double dt) {
-  const auto wall0 = Clock::now();
+  const auto wall0 = SteadyClock::now();
   const double t = current_.time, t_new = t + dt;
   CoupledStep next;
   next.time = t_new;
   double flow_seconds = 0.0;
+  cfd::Loads loads;  // on the section at t_new, after the (last) flow step
   auto advance_flow = [&](double theta) {
     const cfd::BlockPose pose{block_, section_pose(model_, t_new, theta)};
     next.flow = sim_.advance(t_new, std::span<const cfd::BlockPose>(&pose, 1));
     flow_seconds += next.flow.flow_seconds;
+    loads = hinge_loads(t_new);
   };
   auto check = [&](double theta, const char* what) {
     if (!std::isfinite(theta) || std::abs(theta) > settings_.divergence_angle)
@@ -117,9 +119,7 @@ CoupledStep SectionCoupling::step(double dt) {
         if (k > 0) sim_.restore(start);
         advance_flow(theta_flow);
         next.subiterations = k + 1;
-        const Vec3 hinge = hinge_motion(model_, t_new).position;
-        const double m1 = sim_.loads(parts_, hinge).moment.z();
-        const SectionState s = implicit_step(t_new, dt, m1);
+        const SectionState s = implicit_step(t_new, dt, loads.moment.z());
         check(s.theta, fmt::format("sub-iteration {}", k + 1).c_str());
         const double r = s.theta - theta_flow;
         next.state = s;
@@ -141,11 +141,11 @@ CoupledStep SectionCoupling::step(double dt) {
       next.state.theta = theta_flow;  // the pitch the flow was computed with (within the tolerance)
     }
   }
-  measure(next);
+  measure(next, loads);
   previous_ = current_.state;
   has_previous_ = true;
   current_ = next;
-  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const double wall = seconds_since(wall0);
   current_.flow.flow_seconds = flow_seconds;
   current_.coupling_seconds = wall - flow_seconds;
   return current_;

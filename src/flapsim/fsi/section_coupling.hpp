@@ -68,7 +68,10 @@ class SectionCoupling {
   /// The structure's implicit step to t_new for the flow's moment there (BDF2, or implicit Euler
   /// with `first`).
   SectionState implicit_step(double t_new, double dt, double moment) const;
-  void measure(CoupledStep& s) const;
+  /// The fluid's loads on the section about its hinge at time t (the flow's current placement).
+  cfd::Loads hinge_loads(double t) const;
+  /// Fills a step's fluid moment, force and pitch acceleration from its loads.
+  void measure(CoupledStep& s, const cfd::Loads& loads) const;
 
   const SectionModel& model_;
   CouplingSettings settings_;

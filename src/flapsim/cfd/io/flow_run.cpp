@@ -88,7 +88,11 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     for (const char* ax : {"x", "y", "z"}) forces << fmt::format(",{}_m{}[{}]", name, ax, unit_m);
     if (coefficients) forces << fmt::format(",{}_cd[1],{}_cl[1]", name, name);
   }
-  for (const auto& p : c.probes) forces << fmt::format(",{}_p[Pa]", p.name);
+  std::vector<Vec3> probe_points;
+  for (const auto& p : c.probes) {
+    forces << fmt::format(",{}_p[Pa]", p.name);
+    probe_points.push_back(p.position);
+  }
   forces << "\n";
 
   std::vector<double> times, lift;
@@ -121,10 +125,10 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     }
     if (!c.probes.empty()) {
       nlohmann::json probes = nlohmann::json::object();
-      for (const auto& probe : c.probes) {
-        const double p = sim.pressure_at(probe.position);
-        forces << "," << p;
-        probes[probe.name] = p;
+      const std::vector<double> p = sim.pressure_at(probe_points);
+      for (std::size_t i = 0; i < c.probes.size(); ++i) {
+        forces << "," << p[i];
+        probes[c.probes[i].name] = p[i];
       }
       summary["probes"] = probes;
     }
