@@ -1,5 +1,5 @@
 # flapsim: the two set-up commands of README.md.
-#   make demo   install dependencies, build, run wing, sweep, vehicle, overset, flow and coupled cases, write plots
+#   make demo   install dependencies, build, run wing, sweep, vehicle, overset, flow, coupled and calibration cases, write plots
 #   make test   install dependencies, build, run the whole test suite
 BUILD     ?= build
 BUILD_TYPE ?= Release
@@ -28,6 +28,9 @@ test: build
 demo: build
 	$(FLAPSIM) wing cases/wing/mav1_passive_p4.yaml --out $(DEMO_DIR)/mav1-passive-p4
 	$(FLAPSIM) plot $(DEMO_DIR)/mav1-passive-p4
+	$(FLAPSIM) calibrate cases/calibrate/mav1_p4_from_qs.yaml $(DEMO_DIR)/mav1-passive-p4 \
+	  --out $(DEMO_DIR)/calibrate-p4-from-qs
+	$(FLAPSIM) plot $(DEMO_DIR)/calibrate-p4-from-qs
 	$(FLAPSIM) sweep cases/wing/hinge_stiffness_study.yaml \
 	  --vary 'hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad' \
 	  --vary 'kinematics.flap.frequency=100 Hz,120 Hz' --out $(DEMO_DIR)/hinge-stiffness-sweep
@@ -45,6 +48,9 @@ demo: build
 	$(FLAPSIM) plot $(DEMO_DIR)/cavity-immersed-cylinder
 	$(FLAPSIM) fsi cases/fsi/passive_section_air.yaml --out $(DEMO_DIR)/passive-section-air
 	$(FLAPSIM) plot $(DEMO_DIR)/passive-section-air
+	$(FLAPSIM) calibrate cases/calibrate/section_air_from_cfd.yaml $(DEMO_DIR)/passive-section-air \
+	  --out $(DEMO_DIR)/calibrate-section-air
+	$(FLAPSIM) plot $(DEMO_DIR)/calibrate-section-air
 	$(FLAPSIM) fsi cases/fsi/ellipse_free_decay.yaml --out $(DEMO_DIR)/ellipse-free-decay
 	$(FLAPSIM) plot $(DEMO_DIR)/ellipse-free-decay
 	@echo "demo results and plots in $(DEMO_DIR)/ (see sweep.md for the Table 2.2-style table)"

@@ -23,6 +23,7 @@ import csv
 import json
 import math
 import sys
+import textwrap
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -670,6 +671,44 @@ def fsi_plots(run_dir, out_dir):
             yield save(flow_field_figure(blocks, last), out_dir / "flow.png")
 
 
+def calibration_figure(name, series, summary):
+    """A calibration's data against the QS loads with the start and the fitted coefficients."""
+    channels = [c[:-len("_data")] for c in (split_name(k)[0] for k in series) if c.endswith("_data")]
+    results = summary.get("results", {})
+    fits = {c["channel"]: c for c in results.get("channels", []) if c.get("history") == name}
+    t = series["t[s]"]
+    fig, axes = plt.subplots(len(channels), 1, figsize=(8, 2.6 * len(channels) + 0.6), sharex=True, squeeze=False)
+    for ax, ch in zip(axes[:, 0], channels):
+        unit = next(split_name(k)[1] for k in series if split_name(k)[0] == ch + "_data")
+        ax.plot(t, series[f"{ch}_data[{unit}]"], color="k", lw=1.2, label="data")
+        ax.plot(t, series[f"{ch}_start[{unit}]"], ":", color="C1", label="QS, start coefficients")
+        ax.plot(t, series[f"{ch}_fit[{unit}]"], "--", color="C0", label="QS, fitted coefficients")
+        f = fits.get(ch)
+        if f is not None:
+            ax.set_title(f"{ch}: rms error {f['relative_rms_error_start[%]']:.3g} % -> "
+                         f"{f['relative_rms_error[%]']:.3g} % of the data's rms", fontsize=9)
+        ax.set_ylabel(f"{ch.replace('_', ' ')} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[-1, 0].set_xlabel("t [s]")
+    params = results.get("parameters", {})
+    text = ", ".join(f"{k} {v['value']:.4g}±{v['std_error']:.2g}" for k, v in params.items())
+    fig.suptitle(f"QS calibration on {name}\n" + "\n".join(textwrap.wrap(text, 110)), fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def calibration_plots(run_dir, out_dir):
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+    except (OSError, ValueError) as e:
+        raise PlotError(f"{run_dir / 'summary.json'}: {e}") from e
+    for h in summary.get("results", {}).get("histories", []):
+        series = read_timeseries(run_dir / h["file"])
+        stem = Path(h["file"]).stem
+        yield save(calibration_figure(h["name"], series, summary), out_dir / f"calibration_{stem[len('fit_'):]}.png")
+
+
 def save(fig, path):
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -684,6 +723,10 @@ def make_plots(run_dir, out_dir):
         out_dir.mkdir(parents=True, exist_ok=True)
         yield from overset_plots(run_dir, out_dir)
         return
+    if (run_dir / "preset.yaml").is_file():
+        out_dir.mkdir(parents=True, exist_ok=True)
+        yield from calibration_plots(run_dir, out_dir)
+        return
     if (run_dir / "residuals.csv").is_file() and timeseries_csv.is_file():
         out_dir.mkdir(parents=True, exist_ok=True)
         yield from fsi_plots(run_dir, out_dir)
@@ -693,7 +736,7 @@ def make_plots(run_dir, out_dir):
         yield from flow_plots(run_dir, out_dir)
         return
     if not (timeseries_csv.is_file() or sweep_csv.is_file()):
-        raise PlotError(f"{run_dir}: none of timeseries.csv, sweep.csv, assembly.csv, residuals.csv found")
+        raise PlotError(f"{run_dir}: none of timeseries.csv, sweep.csv, assembly.csv, residuals.csv, preset.yaml found")
 
     series = sweep = None
     if timeseries_csv.is_file():

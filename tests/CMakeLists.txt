@@ -48,6 +48,9 @@ flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overse
 # Fluid-structure coupling (issue 12): the pitching section driven by the flow.
 flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_section_coupling.cpp fsi/test_section_qs.cpp)
 target_link_libraries(flapsim_fsi_tests PRIVATE flapsim_fsi)
+# QS calibration (issue 12): fits that recover known coefficients, refuse what cannot be fitted.
+flapsim_cfd_test_module(calibrate calibrate/test_qs_fit.cpp calibrate/test_calibration_case.cpp)
+target_link_libraries(flapsim_calibrate_tests PRIVATE flapsim_calibrate)
 # Linear solvers (own Krylov + ILU(0)/Jacobi, hypre BoomerAMG) against Eigen's sparse LU.
 flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp)
 # Flow solver against published benchmarks (Ghia et al. 1982, Schaefer & Turek 1996): the long runs.

@@ -41,6 +41,7 @@ void register_plot(CLI::App& app);
 void register_mesh(CLI::App& app);
 void register_cfd(CLI::App& app);
 void register_fsi(CLI::App& app);
+void register_calibrate(CLI::App& app);
 
 /// Runs the plotting script on a run or sweep directory; returns its exit status.
 int run_plot_script(const std::string& run_dir, const std::string& out_dir, bool quiet);

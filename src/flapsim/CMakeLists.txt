@@ -7,12 +7,14 @@ add_library(flapsim
   config/mav_case.cpp
   config/sections.cpp
   config/node.cpp
+  config/qs_preset_file.cpp
   config/wing_case.cpp
   control/flap_controller.cpp
   control/profile.cpp
   core/units.cpp
   integrate/schemes.cpp
   io/csv_recorder.cpp
+  io/csv_table.cpp
   mav/flight_aero.cpp
   mav/flight.cpp
   mav/massless_wing.cpp
@@ -43,3 +45,4 @@ set_source_files_properties(aero/qs_wing.cpp PROPERTIES COMPILE_OPTIONS "-fopenm
 target_link_libraries(flapsim PUBLIC mvec)
 add_subdirectory(cfd)
 add_subdirectory(fsi)
+add_subdirectory(calibrate)

@@ -277,3 +277,51 @@ flapsim_cli_test(cfd_failed_assembly_mid_run_names_the_time_and_keeps_results 1
   --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && grep -q '"steps": 5' @TMP@/run/summary.json && test -s @TMP@/run/fields/wing_000005.vtu && test $(wc -l < @TMP@/run/forces.csv) -eq 7]]
   -- ${FLAPSIM} cfd ${CFD}/flapping_plate_wing_3d.yaml --out @TMP@/run --set time.end=0.5 --set solver.outer_iterations=2
      --set blocks.wing.motion.flap.amplitude=80deg)
+
+# --- flapsim calibrate (issue 12, item 7): QS coefficients fitted to force histories ------------
+set(CALIB ${PROJECT_SOURCE_DIR}/cases/calibrate)
+list(JOIN FSI_COARSE " " FSI_COARSE_TEXT)
+set(P4_RUN "${FLAPSIM} wing ${SHIPPED} --out @TMP@/p4 -q --set time.cycles=3")
+set(JSON_CHECK "python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_check.py")
+set(P4_TRUTH "dict(CL1=1.0,CL2=0.85,CD_max=3.4,C_rot=1.0,C_rd=2.0,C_add=1.0,x_rot=0.5,cop_offset=0.25,cop_slope=0.4)")
+flapsim_cli_test(calibrate_recovers_p4_from_a_qs_run_to_1e-6 0 [[objective|parameters converged]]
+  --pre ${P4_RUN}
+  --check "${JSON_CHECK} @TMP@/cal/summary.json \"all(abs(s['results']['parameters'][k]['value'] - v) < 1e-6 for k, v in ${P4_TRUTH}.items())\""
+  --check [[grep -q 'name: "P4-recovered"' @TMP@/cal/preset.yaml && head -1 @TMP@/cal/fit_p4.csv | grep -q '^t\[s\],drag_data\[N\],drag_start\[N\],drag_fit\[N\]']]
+  -- ${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml @TMP@/p4 --out @TMP@/cal)
+flapsim_cli_test(calibrate_preset_file_flies_a_wing_case_like_the_preset 0 [[^$]]
+  --pre ${P4_RUN}
+  --pre "${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml @TMP@/p4 --out @TMP@/cal -q"
+  --check [[python3 -c "import json,sys
+a, b = (json.load(open(f))['results']['mean_lift[N]'] for f in ('@TMP@/p4/summary.json', '@TMP@/w/summary.json'))
+sys.exit(0 if abs(a - b) < 1e-9 * abs(a) else 1)"]]
+  -- ${FLAPSIM} wing ${SHIPPED} --out @TMP@/w -q --set time.cycles=3 --set aero.preset=@TMP@/cal/preset.yaml)
+flapsim_cli_test(calibrate_plot_draws_data_and_both_fits 0 [[^$]] --stdout [[calibration_p4\.png]]
+  --pre ${P4_RUN}
+  --pre "${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml @TMP@/p4 --out @TMP@/cal -q"
+  -- ${FLAPSIM} plot @TMP@/cal)
+flapsim_cli_test(calibrate_inseparable_pair_is_named_and_the_summary_says_failed 1
+  [[^flapsim: error: calibration: these histories cannot tell CL1, CD0 apart]]
+  --pre ${P4_RUN}
+  --check [[grep -q '"status": "failed"' @TMP@/cal/summary.json]]
+  -- ${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml @TMP@/p4 --out @TMP@/cal "--set=fit=[CL1, CD0, C_rot]")
+flapsim_cli_test(calibrate_unknown_coefficient_is_named 1 [[fit: unknown coefficient 'C_lift' \(known: CL1, CL2]]
+  -- ${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml @TMP@/p4 --out @TMP@/cal "--set=fit=[C_lift]")
+flapsim_cli_test(calibrate_without_histories_says_so 1 [[histories: no history to fit]]
+  -- ${FLAPSIM} calibrate ${CALIB}/mav1_p4_from_qs.yaml --out @TMP@/cal)
+flapsim_cli_test(calibrate_nan_in_data_names_file_line_and_column 1
+  [[^flapsim: error: .*m\.csv:4: column 'lift\[N\]': 'nan' is not a finite number]]
+  --pre "printf 't[s],phi[rad],theta[rad],lift[N]\\n0,0,0,1\\n1e-4,0.1,0.1,2\\n2e-4,0.2,0.2,nan\\n' > @TMP@/m.csv && printf 'start: {preset: P1}\\nfit: [CL2]\\nhistories:\\n  lab: {data: m.csv, wing: ${SHIPPED}}\\n' > @TMP@/c.yaml"
+  -- ${FLAPSIM} calibrate @TMP@/c.yaml --out @TMP@/cal)
+flapsim_cli_test(calibrate_missing_column_is_named 1 [[m\.csv: no column 'theta' \(columns: t\[s\], phi\[rad\], pitch\[rad\], lift\[N\]\)]]
+  --pre "printf 't[s],phi[rad],pitch[rad],lift[N]\\n0,0,0,1\\n' > @TMP@/m.csv && printf 'start: {preset: P1}\\nfit: [CL2]\\nhistories:\\n  lab: {data: m.csv, wing: ${SHIPPED}}\\n' > @TMP@/c.yaml"
+  -- ${FLAPSIM} calibrate @TMP@/c.yaml --out @TMP@/cal)
+flapsim_cli_test(calibrate_too_short_window_is_named 1 [[histories\.p4: .*timeseries\.csv: 5 samples in the window \[0\.02, 0\.0202\] s: need at least 10]]
+  --pre ${P4_RUN}
+  --pre [[printf 'start: {preset: P1}\nfit: [CL2]\nhistories:\n  p4: {run: p4, from: 20 ms, to: 20.2 ms}\n' > @TMP@/c.yaml]]
+  -- ${FLAPSIM} calibrate @TMP@/c.yaml --out @TMP@/cal)
+flapsim_cli_test(calibrate_fits_a_coupled_cfd_section 0 [[airqs|section.*hinge_moment: rms error]]
+  --pre "${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/section -q ${FSI_COARSE_TEXT}"
+  --check "${JSON_CHECK} @TMP@/cal/summary.json \"s['results']['objective'] < s['results']['objective_start'] and len(s['results']['channels']) == 3\""
+  -- ${FLAPSIM} calibrate ${CALIB}/section_air_from_cfd.yaml @TMP@/section --out @TMP@/cal)
+flapsim_cli_test(help_lists_calibrate 0 [[^$]] --stdout [[^ +calibrate +]] -- ${FLAPSIM} --help)

@@ -18,7 +18,7 @@ QsLoads rectangular_wing_loads(double R, double c, double dh, const QsModel& m,
   const double ca = ux / U, sa = std::abs(uz) / U, alpha = std::atan2(sa, ca);
   const LiftDrag ld = lift_drag_coefficients(k, ca, sa);
   const double CN = ld.CL * ca + ld.CD * sa;
-  const double xcp = centre_of_pressure(k.cop, alpha);
+  const double xcp = centre_of_pressure(k, alpha);
   const double rot = k.rotational == RotationalForm::kSin2Alpha ? 2 * sa * ca : 1.0;
   const double xle = -dh, xte = c - dh, xd = c / 2 - dh;
   const auto abs_mom = [&](int p) {  // ∫ ξ^p |ξ| dξ over the chord

@@ -57,6 +57,7 @@ std::string to_string(CopModel m) {
     case CopModel::kQuarterChord: return "quarter-chord";
     case CopModel::kClassic: return "classic";
     case CopModel::kRevised: return "revised";
+    case CopModel::kLinear: return "linear";
   }
   return "?";
 }

@@ -14,6 +14,7 @@ enum class CopModel {
   kQuarterChord,  ///< 0.25
   kClassic,       ///< Eq. (2.20): 0.82|α|/π + 0.05
   kRevised,       ///< Eq. (2.21): 0.4|α|/π + 0.25
+  kLinear,        ///< cop_offset + cop_slope |α|/π: the form of (2.20)/(2.21) with fitted constants
 };
 
 /// Form of the rotational-circulation force.
@@ -32,6 +33,7 @@ struct QsCoefficients {
   double C_nc = 0.9;                    ///< normal-moment correction, Eq. (2.19a)
   double x_rot = 0.5;                   ///< x_rot,1/c, application point of the rotational force
   CopModel cop = CopModel::kRevised;
+  double cop_offset = 0.25, cop_slope = 0.4;  ///< of CopModel::kLinear only (defaults: Eq. 2.21)
   RotationalForm rotational = RotationalForm::kStandard;
 };
 

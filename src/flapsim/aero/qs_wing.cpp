@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "flapsim/core/constants.hpp"
 
@@ -30,8 +31,14 @@ double centre_of_pressure(CopModel model, double alpha) {
     case CopModel::kQuarterChord: return 0.25;
     case CopModel::kClassic: return 0.82 / pi * std::abs(alpha) + 0.05;  // Eq. (2.20)
     case CopModel::kRevised: return 0.4 / pi * std::abs(alpha) + 0.25;   // Eq. (2.21)
+    case CopModel::kLinear: break;  // needs its constants: the overload below
   }
-  return 0.25;
+  throw std::logic_error("centre_of_pressure: the linear law needs its coefficients");
+}
+
+double centre_of_pressure(const QsCoefficients& c, double alpha) {
+  if (c.cop == CopModel::kLinear) return c.cop_offset + c.cop_slope / pi * std::abs(alpha);
+  return centre_of_pressure(c.cop, alpha);
 }
 
 namespace {
@@ -52,7 +59,7 @@ Incidence incidence(const QsCoefficients& c, double cos_a, double sin_a, double 
   in.alpha = alpha;
   const LiftDrag ld = lift_drag_coefficients(c, in.cos_a, in.sin_a);
   in.CN = ld.CL * in.cos_a + ld.CD * in.sin_a;
-  in.x_cp = centre_of_pressure(c.cop, in.alpha);
+  in.x_cp = centre_of_pressure(c, in.alpha);
   in.rot_factor = c.rotational == RotationalForm::kSin2Alpha ? 2 * in.sin_a * in.cos_a : 1.0;
   return in;
 }
@@ -144,8 +151,8 @@ QsLoads qs_loads_elementwise(const BladeElements& e, const QsModel& m, const Win
   k.cl2 = c.CL2;
   k.cl3 = c.CL3;
   // x_cp linear in α: the centre_of_pressure() laws.
-  k.cop0 = centre_of_pressure(c.cop, 0.0);
-  k.cop1 = centre_of_pressure(c.cop, 1.0) - k.cop0;
+  k.cop0 = centre_of_pressure(c, 0.0);
+  k.cop1 = centre_of_pressure(c, 1.0) - k.cop0;
   k.sin2_rot = c.rotational == RotationalForm::kSin2Alpha ? 1.0 : 0.0;
   k.C_rot = c.C_rot;
   QsLoads L;

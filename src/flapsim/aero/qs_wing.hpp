@@ -79,8 +79,10 @@ struct LiftDrag {
 };
 LiftDrag lift_drag_coefficients(const QsCoefficients& c, double cos_a, double sin_a);
 
-/// Centre of pressure from the LE over chord, Eqs. (2.20)/(2.21).
+/// Centre of pressure from the LE over chord, Eqs. (2.20)/(2.21), of a fixed law.
 double centre_of_pressure(CopModel model, double alpha);
+/// The same for the law of `c`, including the fitted linear law (CopModel::kLinear).
+double centre_of_pressure(const QsCoefficients& c, double alpha);
 
 /// Loads by summing every blade element (the general form: any root motion, Eq. 2.14 with the
 /// incident velocity of the pitch-axis point of each strip).

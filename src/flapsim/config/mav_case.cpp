@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "flapsim/aero/qs_coefficients.hpp"
+#include "flapsim/config/qs_preset_file.hpp"
 #include "flapsim/config/sections.hpp"
 #include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
@@ -30,11 +31,7 @@ Vec3 vec3(const Node& n, const std::string& key, const Dimension& d) {
 void parse_wing_aero(const Node& n, const std::string& base_dir, mav::FlightAero& a) {
   std::optional<aero::QsPreset> preset;
   if (n.has("preset")) {
-    try {
-      preset = aero::qs_preset(n.string("preset"));
-    } catch (const ConfigError& e) {
-      n.fail("preset", e.what());
-    }
+    preset = parse_qs_preset(n, "preset", base_dir);
     a.wing_qs.coefficients = preset->coefficients;
   }
   parse_coefficients(n, a.wing_qs.coefficients);

@@ -126,11 +126,20 @@ void parse_coefficients(const Node& n, aero::QsCoefficients& c) {
   if (c.CD_max < 0 || c.CD0 < 0) n.fail("CD_max", "drag coefficients must be non-negative");
   if (c.C_add < 0) n.fail("C_add", "the added-mass coefficient must be non-negative");
   if (c.C_rd < 0) n.fail("C_rd", "the rotational-damping coefficient must be non-negative");
-  const std::string cop = n.choice_or("centre_of_pressure", {"revised", "classic", "quarter-chord"},
+  const std::string cop = n.choice_or("centre_of_pressure", {"revised", "classic", "quarter-chord", "linear"},
                                       aero::to_string(c.cop));
   c.cop = cop == "revised"   ? aero::CopModel::kRevised
           : cop == "classic" ? aero::CopModel::kClassic
+          : cop == "linear"  ? aero::CopModel::kLinear
                              : aero::CopModel::kQuarterChord;
+  if (c.cop == aero::CopModel::kLinear) {
+    // x_cp/c = cop_offset + cop_slope |alpha|/pi: the form of Eqs. (2.20)/(2.21), fitted constants.
+    c.cop_offset = n.quantity_or("cop_offset", kOne, c.cop_offset, Bounds::any());
+    c.cop_slope = n.quantity_or("cop_slope", kOne, c.cop_slope, Bounds::any());
+  } else {
+    for (const char* key : {"cop_offset", "cop_slope"})
+      if (n.has(key)) n.fail(key, "applies to 'centre_of_pressure: linear' only");
+  }
   const std::string rot = n.choice_or("rotational_force", {"standard", "sin2alpha"},
                                       aero::to_string(c.rotational));
   c.rotational = rot == "standard" ? aero::RotationalForm::kStandard : aero::RotationalForm::kSin2Alpha;

@@ -1,5 +1,6 @@
 #include "flapsim/config/wing_case.hpp"
 
+#include "flapsim/config/qs_preset_file.hpp"
 #include "flapsim/config/sections.hpp"
 
 #include <fmt/format.h>
@@ -119,11 +120,7 @@ WingCase load_wing_case(const std::string& file,
     const std::string model = aero_node->choice_or("model", {"qs", "none"}, "qs");
     m.aero = model == "qs" ? wing::AeroModel::kQs : wing::AeroModel::kNone;
     if (aero_node->has("preset")) {
-      try {
-        preset = aero::qs_preset(aero_node->string("preset"));
-      } catch (const ConfigError& e) {
-        aero_node->fail("preset", e.what());
-      }
+      preset = parse_qs_preset(*aero_node, "preset", base_dir);
       m.qs.coefficients = preset->coefficients;
     }
     parse_coefficients(*aero_node, m.qs.coefficients);

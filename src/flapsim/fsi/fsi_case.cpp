@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "flapsim/aero/qs_coefficients.hpp"
+#include "flapsim/config/qs_preset_file.hpp"
 #include "flapsim/config/sections.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -173,11 +174,8 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
     aero::QsModel model;
     model.density = fc.flow.model.fluid.density;
     if (qs_node->has("preset")) {
-      try {
-        model.coefficients = aero::qs_preset(qs_node->string("preset")).coefficients;
-      } catch (const ConfigError& e) {
-        qs_node->fail("preset", e.what());
-      }
+      model.coefficients =
+          config::parse_qs_preset(*qs_node, "preset", fs::path(file).parent_path().string()).coefficients;
     }
     config::parse_coefficients(*qs_node, model.coefficients);
     const double chord = qs_node->quantity("chord", kLength, Bounds::positive());

@@ -18,24 +18,38 @@ SectionQs make_section_qs(const aero::QsModel& model, double chord, double hinge
   return q;
 }
 
-SectionQsLoads section_qs_loads(const SectionQs& q, const SectionModel& m, double t, const SectionState& y,
-                                double theta_ddot) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(y.theta, Vec3::UnitZ()).toRotationMatrix();
+LiftDragAxes lift_drag_axes(const Vec3& e_stroke, double phi_rate) {
+  LiftDragAxes a;
+  a.lift = Vec3(-e_stroke.y(), e_stroke.x(), 0.0);
+  if (phi_rate != 0.0) a.drag = -e_stroke * (phi_rate > 0.0 ? 1.0 : -1.0);
+  return a;
+}
+
+SectionStripMotion section_strip_motion(const SectionQs& q, const SectionModel& m, double t, double theta,
+                                        double theta_dot, double theta_ddot) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 x_w = R * q.leading_edge_0, y_w = Vec3::UnitZ(), z_w = x_w.cross(y_w);
   Eigen::Matrix3d R_w0;  // F0 -> F_w
   R_w0.row(0) = x_w.transpose();
   R_w0.row(1) = y_w.transpose();
   R_w0.row(2) = z_w.transpose();
   const HingeMotion h = hinge_motion(m, t);
-  aero::WingMotion w;
-  w.omega_w = Vec3(0.0, y.theta_dot, 0.0);
-  w.omega_dot_w = Vec3(0.0, theta_ddot, 0.0);
-  w.v_root_w = R_w0 * h.velocity;
-  w.a_root_w = R_w0 * h.acceleration;
-  const aero::QsLoads l = aero::qs_loads_elementwise(q.strip, q.model, w);
+  SectionStripMotion s;
+  s.motion.omega_w = Vec3(0.0, theta_dot, 0.0);
+  s.motion.omega_dot_w = Vec3(0.0, theta_ddot, 0.0);
+  s.motion.v_root_w = R_w0 * h.velocity;
+  s.motion.a_root_w = R_w0 * h.acceleration;
+  s.normal_0 = z_w;
+  return s;
+}
+
+SectionQsLoads section_qs_loads(const SectionQs& q, const SectionModel& m, double t, const SectionState& y,
+                                double theta_ddot) {
+  const SectionStripMotion s = section_strip_motion(q, m, t, y.theta, y.theta_dot, theta_ddot);
+  const aero::QsLoads l = aero::qs_loads_elementwise(q.strip, q.model, s.motion);
   SectionQsLoads out;
   out.normal_force = l.force;
-  out.force_0 = l.force_total() * z_w;
+  out.force_0 = l.force_total() * s.normal_0;
   out.moment_hinge = l.moment_total().y();  // about y_w = +z_0
   out.alpha = l.alpha;
   return out;

@@ -24,6 +24,22 @@ struct SectionQs {
 /// A section of chord `chord` whose pitch axis lies `hinge_from_le` behind its leading edge.
 SectionQs make_section_qs(const aero::QsModel& model, double chord, double hinge_from_le, const Vec3& leading_edge_0);
 
+/// Directions in F0 of a section's lift (normal to the stroke: the stroke direction turned +90°)
+/// and drag (against the stroke velocity; zero at rest), in which both flow and QS loads are reported.
+struct LiftDragAxes {
+  Vec3 lift = Vec3::Zero(), drag = Vec3::Zero();
+};
+LiftDragAxes lift_drag_axes(const Vec3& e_stroke, double phi_rate);
+
+/// The section's motion as the QS wing frame sees it: the strip's rigid motion in F_w and the
+/// wing normal z_w in F0 (the direction of the QS normal force).
+struct SectionStripMotion {
+  aero::WingMotion motion;
+  Vec3 normal_0 = Vec3::Zero();
+};
+SectionStripMotion section_strip_motion(const SectionQs& qs, const SectionModel& model, double t, double theta,
+                                        double theta_dot, double theta_ddot);
+
 /// QS loads on the section: the force in F0 [N/m] (the QS normal force, along z_w), its moment
 /// about the hinge (z_0) [N*m/m], and the four components of the normal force.
 struct SectionQsLoads {

@@ -49,12 +49,9 @@ struct SectionHistory {
   std::vector<double> qs_lift, qs_drag, qs_moment;  // with `qs:` only
 };
 
-// Lift normal to the stroke (the stroke direction turned +90 deg) and drag against the stroke
-// velocity (zero at rest).
 std::pair<double, double> lift_drag(const Vec3& force, const Vec3& e_stroke, double phi_rate) {
-  const Vec3 e_lift(-e_stroke.y(), e_stroke.x(), 0.0);
-  const double drag = phi_rate == 0.0 ? 0.0 : -force.dot(e_stroke) * (phi_rate > 0.0 ? 1.0 : -1.0);
-  return {force.dot(e_lift), drag};
+  const LiftDragAxes a = lift_drag_axes(e_stroke, phi_rate);
+  return {force.dot(a.lift), force.dot(a.drag)};
 }
 
 // The CSV files of a coupled run and the history of what they hold.
