@@ -48,6 +48,10 @@ void register_cfd(CLI::App& app) {
         spdlog::warn("{} linear solves missed their tolerance (see summary.json; a finer or better "
                      "shaped mesh, or another linear solver, may help)",
                      r["linear_solves_not_converged"].get<long>());
+      if (r.contains("steps_not_converged") && r["steps_not_converged"].get<long>() > 0)
+        spdlog::warn("{} of {} time steps stopped at solver.outer_iterations before solver.tolerance: their "
+                     "iteration error does not fall with the time step; raise solver.outer_iterations",
+                     r["steps_not_converged"].get<long>(), r["steps"].get<long>());
       if (r.contains("strouhal")) spdlog::info("Strouhal number {:.4g}", r["strouhal"].get<double>());
       if (r.contains("motion_assembly_fraction") && c.blocks.size() > 1)
         spdlog::info("grid motion and overset assembly: {:.1f} % of the run time",

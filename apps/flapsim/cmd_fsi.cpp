@@ -47,6 +47,10 @@ void register_fsi(CLI::App& app) {
                      r["mean_drag[N/m]"].get<double>(), r["pitch_amplitude[rad]"].get<double>() * 57.29577951308232);
       if (r.contains("pitch_frequency[Hz]"))
         spdlog::info("pitch oscillation frequency {:.5g} Hz", r["pitch_frequency[Hz]"].get<double>());
+      if (r["steps_not_converged"].get<long>() > 0)
+        spdlog::warn("{} of {} flow steps stopped at flow.solver.outer_iterations before the tolerance: raise "
+                     "--set flow.solver.outer_iterations",
+                     r["steps_not_converged"].get<long>(), r["steps"].get<long>());
       if (r.contains("coupling_fraction"))
         spdlog::info("{:.3g} sub-iterations per step; the coupling's own cost is {:.2f} % of the run",
                      r["subiterations_mean"].get<double>(), 100.0 * r["coupling_fraction"].get<double>());

@@ -2,9 +2,12 @@
 // the lid-driven cavity of Ghia, Ghia & Shin (1982) at Re = 100 and 1000, and the steady
 // cylinder benchmark 2D-1 of Schaefer & Turek (1996); the small-amplitude oscillating cylinder of
 // Stokes (1851) and Wang (1968) (forces on a body moving in fluid at rest).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <numbers>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,6 +22,7 @@
 #include "flapsim/cfd/generate/channel_cylinder.hpp"
 #include "flapsim/cfd/mesh/renumbering.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
+#include "../cfd/fvm/fixtures.hpp"
 
 namespace {
 
@@ -247,4 +251,80 @@ TEST(FlowValidation, OscillatingCylinderForceMatchesStokesAndWang) {
   EXPECT_NEAR(k, wang.damping, 0.10 * wang.damping);
   // Without the viscous terms the force would be potential flow's: C_a = 1, k' = 0.
   EXPECT_GT(c_a - 1.0, 0.8 * (wang.added_mass - 1.0));
+}
+
+namespace time_order {
+
+// Taylor-Green vortices on [0, pi]^2 with the exact velocity on the boundary, from the exact start
+// to t = end, each step's outer iterations to `tolerance` (at most `outer`): the velocity field.
+std::vector<Vec3> taylor_green(int n, TimeScheme scheme, double dt, double viscosity, double end, int outer,
+                               double tolerance) {
+  const analytic::TaylorGreen tg{1.0, viscosity};
+  const Mesh m = flapsim::cfd::fvm::testing::rectangle(n, n, 0.0, 0.0, std::numbers::pi, std::numbers::pi);
+  FlowModel model;
+  model.fluid = {tg.density, tg.viscosity};
+  model.discretisation.time = scheme;
+  if (outer > 0) model.coupling.max_outer_iterations = outer;
+  if (tolerance > 0) model.coupling.tolerance = tolerance;
+  const BoundaryCondition exact{BcType::velocity_inlet, [tg](const Vec3& x, double t) { return tg.velocity(x, t); },
+                                0.0, "exact"};
+  model.boundaries = by_name(m, {{"imin", exact}, {"imax", exact}, {"jmin", exact}, {"jmax", exact}});
+  FlowSolver solver(m, model);
+  FlowState s = solver.initial_state([&](const Vec3& x) { return tg.velocity(x, 0.0); },
+                                     [&](const Vec3& x) { return tg.pressure(x, 0.0); });
+  const int steps = static_cast<int>(std::lround(end / dt));
+  for (int k = 0; k < steps; ++k) solver.advance(s, dt);
+  return s.velocity;
+}
+
+double max_norm_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+}  // namespace time_order
+
+// Order p from the differences e_k = |u(dt_k) - u(dt_ref)| of two steps against one reference:
+// e ~ C (dt^p - dt_ref^p), solved for p by bisection (the reference's own error taken out).
+double observed_order(double e0, double e1, double dt0, double dt1, double dt_ref) {
+  const auto f = [&](double p) {
+    return std::log(e0 / e1) - std::log((std::pow(dt0, p) - std::pow(dt_ref, p)) / (std::pow(dt1, p) - std::pow(dt_ref, p)));
+  };
+  double lo = 0.1, hi = 6.0;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(FlowValidation, TimeSchemesReachTheirOrderOnTaylorGreenVortices) {
+  // Viscous Taylor-Green vortices (nu = 0.25 m^2/s, velocity decay 2 nu = 0.5 /s) to t = 2 s on
+  // 32^2 cells, each step's outer iterations converged (tolerance 1e-10): the difference from a
+  // run with dt_ref = 6.25 ms on the same grid falls at the time scheme's order (the spatial
+  // error, 1.3e-3 of the velocity, cancels; its dependence on dt through Rhie-Chow is far below).
+  // TG_OUTER=0 TG_TOL=0 runs the solver's default outer iterations instead (docs/theory/fvm.md).
+  const int outer = std::getenv("TG_OUTER") ? std::atoi(std::getenv("TG_OUTER")) : 150;
+  const double tol = std::getenv("TG_TOL") ? std::atof(std::getenv("TG_TOL")) : 1e-10;
+  const int n = 32;
+  const double nu = 0.25, end = 2.0, dt_ref = 0.00625;
+  const std::vector<double> dts = {0.2, 0.1, 0.05, 0.025};
+  for (TimeScheme scheme : {TimeScheme::euler, TimeScheme::bdf2}) {
+    const auto ref = time_order::taylor_green(n, scheme, dt_ref, nu, end, outer, tol);
+    double scale = 0;
+    for (const Vec3& u : ref) scale = std::max(scale, u.norm());
+    std::vector<double> e;
+    for (double dt : dts)
+      e.push_back(time_order::max_norm_difference(time_order::taylor_green(n, scheme, dt, nu, end, outer, tol), ref) /
+                  scale);
+    const bool bdf2 = scheme == TimeScheme::bdf2;
+    for (std::size_t k = 0; k + 1 < dts.size(); ++k) {
+      const double p = observed_order(e[k], e[k + 1], dts[k], dts[k + 1], dt_ref);
+      std::cout << (bdf2 ? "bdf2" : "euler") << " dt " << dts[k] << " -> " << dts[k + 1] << ": difference " << e[k]
+                << " -> " << e[k + 1] << ", order " << p << "\n";
+      RecordProperty(fmt::format("{}_order_{}", bdf2 ? "bdf2" : "euler", k), std::to_string(p));
+      if (outer == 150 && tol == 1e-10) EXPECT_NEAR(p, bdf2 ? 2.0 : 1.0, bdf2 ? 0.2 : 0.1) << dts[k];
+    }
+  }
 }

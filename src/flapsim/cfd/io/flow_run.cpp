@@ -137,6 +137,9 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
   };
   double assembly_seconds = 0.0, flow_seconds = 0.0;
   long linear_misses = 0;
+  // Time steps whose outer iterations stopped at the cap before the tolerance: their fields carry
+  // an iteration error that no time-step refinement removes (docs/theory/fvm.md, time order).
+  long steps_not_converged = 0;
   auto write_residual = [&](long index, const fvm::IterationReport& r) {
     linear_misses += r.linear_not_converged;
     residuals << index << "," << state.time << "," << r.outer_iterations << "," << r.momentum_residual[0]
@@ -163,6 +166,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     // Linear solves that missed their tolerance in the last outer iteration of a step (steady:
     // of every iteration); a few are harmless, many mean a badly conditioned system.
     summary["linear_solves_not_converged"] = linear_misses;
+    if (!steady) summary["steps_not_converged"] = steps_not_converged;
     // A Strouhal number only for a lift that oscillates (amplitude above 1 % of the mean |c_D|
     // and 1e-6), not for round-off.
     double cl_lo = INFINITY, cl_hi = -INFINITY;
@@ -210,6 +214,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
         const double t_new = c.start_time + static_cast<double>(step) * c.time_step;
         const StepReport sr = sim.advance(t_new, c.time_step);
         report = sr.flow;
+        if (!report.converged) ++steps_not_converged;
         assembly_seconds = sr.motion_assembly_seconds;
         flow_seconds = sr.flow_seconds;
         total_assembly += assembly_seconds;

@@ -222,12 +222,14 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   long step = 0;
   double flow_total = 0.0, coupling_total = 0.0;
   long subiterations_total = 0;
+  long steps_not_converged = 0;
   auto finish = [&](const std::string& status, const std::string& message) {
     recorder.flush();
     nlohmann::json s = summary_of(status, message);
     nlohmann::json& r = s["results"] = cycle_results(c, recorder.history(), t0, coupling.current().time);
     r["steps"] = step;
     r["time[s]"] = coupling.current().time;
+    r["steps_not_converged"] = steps_not_converged;  // outer iterations stopped at the cap
     r["subiterations_mean"] = step > 0 ? static_cast<double>(subiterations_total) / static_cast<double>(step) : 0.0;
     r["time_flow_s"] = flow_total;
     r["time_coupling_s"] = coupling_total;
@@ -245,6 +247,7 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
       flow_total += s.flow.flow_seconds;
       coupling_total += s.coupling_seconds;
       subiterations_total += s.subiterations;
+      if (!s.flow.flow.converged) ++steps_not_converged;
       recorder.record(s, sim);
       recorder.residual(step, s);
       if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) fields.write(step, s.time);
