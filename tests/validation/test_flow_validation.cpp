@@ -255,26 +255,15 @@ TEST(FlowValidation, OscillatingCylinderForceMatchesStokesAndWang) {
 
 namespace time_order {
 
-// Taylor-Green vortices on [0, pi]^2 with the exact velocity on the boundary, from the exact start
-// to t = end, each step's outer iterations to `tolerance` (at most `outer`): the velocity field.
+// Taylor-Green vortices on [0, pi]^2 (tests/cfd/fvm/fixtures.hpp), each step's outer iterations to
+// `tolerance` (at most `outer`; 0: the solver's defaults): the velocity field at t = end.
 std::vector<Vec3> taylor_green(int n, TimeScheme scheme, double dt, double viscosity, double end, int outer,
                                double tolerance) {
-  const analytic::TaylorGreen tg{1.0, viscosity};
-  const Mesh m = flapsim::cfd::fvm::testing::rectangle(n, n, 0.0, 0.0, std::numbers::pi, std::numbers::pi);
   FlowModel model;
-  model.fluid = {tg.density, tg.viscosity};
   model.discretisation.time = scheme;
   if (outer > 0) model.coupling.max_outer_iterations = outer;
   if (tolerance > 0) model.coupling.tolerance = tolerance;
-  const BoundaryCondition exact{BcType::velocity_inlet, [tg](const Vec3& x, double t) { return tg.velocity(x, t); },
-                                0.0, "exact"};
-  model.boundaries = by_name(m, {{"imin", exact}, {"imax", exact}, {"jmin", exact}, {"jmax", exact}});
-  FlowSolver solver(m, model);
-  FlowState s = solver.initial_state([&](const Vec3& x) { return tg.velocity(x, 0.0); },
-                                     [&](const Vec3& x) { return tg.pressure(x, 0.0); });
-  const int steps = static_cast<int>(std::lround(end / dt));
-  for (int k = 0; k < steps; ++k) solver.advance(s, dt);
-  return s.velocity;
+  return flapsim::cfd::fvm::testing::taylor_green_velocity(analytic::TaylorGreen{1.0, viscosity}, n, model, dt, end);
 }
 
 double max_norm_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -324,7 +313,9 @@ TEST(FlowValidation, TimeSchemesReachTheirOrderOnTaylorGreenVortices) {
       std::cout << (bdf2 ? "bdf2" : "euler") << " dt " << dts[k] << " -> " << dts[k + 1] << ": difference " << e[k]
                 << " -> " << e[k + 1] << ", order " << p << "\n";
       RecordProperty(fmt::format("{}_order_{}", bdf2 ? "bdf2" : "euler", k), std::to_string(p));
-      if (outer == 150 && tol == 1e-10) EXPECT_NEAR(p, bdf2 ? 2.0 : 1.0, bdf2 ? 0.2 : 0.1) << dts[k];
+      if (outer == 150 && tol == 1e-10) {
+        EXPECT_NEAR(p, bdf2 ? 2.0 : 1.0, bdf2 ? 0.2 : 0.1) << dts[k];
+      }
     }
   }
 }

@@ -175,8 +175,11 @@ void set_parameter(aero::QsCoefficients& c, const std::string& name, double valu
   *p = value;
 }
 
-FitResult fit_qs(const std::vector<QsHistory>& histories, const aero::QsCoefficients& start,
-                 const FitSettings& settings) {
+namespace {
+
+// Residual scaling per channel, with the checks that the fit can be posed at all.
+Residuals make_residuals(const std::vector<QsHistory>& histories, const aero::QsCoefficients& start,
+                         const FitSettings& settings) {
   if (settings.free.empty()) throw CalibrationError("calibration: no coefficient to fit ('fit' is empty)");
   for (std::size_t j = 0; j < settings.free.size(); ++j) {
     parameter_value(start, settings.free[j]);  // throws for an unknown name
@@ -196,7 +199,79 @@ FitResult fit_qs(const std::vector<QsHistory>& histories, const aero::QsCoeffici
   const int n = static_cast<int>(settings.free.size());
   if (res.m < 2 * n)
     throw CalibrationError(fmt::format("calibration: {} samples in all for {} coefficients: need at least {}", res.m, n, 2 * n));
+  return res;
+}
 
+// Identifiability and uncertainty from the Jacobian at the solution x, its columns scaled to
+// unit norm so that the singular values compare directions, not units.
+void uncertainty(const Residuals& res, const VectorXd& x, FitResult& out) {
+  const auto n = x.size();
+  const MatrixXd J = res.jacobian(x);
+  const VectorXd col = J.colwise().norm().transpose();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!(col[j] > 0.0))
+      throw CalibrationError(fmt::format("calibration: the histories do not depend on '{}' (nothing in the data "
+                                         "changes with it): remove it from 'fit'", res.free[static_cast<std::size_t>(j)]));
+  const MatrixXd Js = J * col.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<MatrixXd> svd(Js, Eigen::ComputeThinV);
+  const VectorXd sv = svd.singularValues();
+  if (sv[n - 1] < 1e-9 * sv[0]) {
+    const VectorXd v = svd.matrixV().col(n - 1);
+    std::vector<std::string> names;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (std::abs(v[j]) > 0.2) names.push_back(res.free[static_cast<std::size_t>(j)]);
+    throw CalibrationError(fmt::format("calibration: these histories cannot tell {} apart (condition {:.3g}): fit "
+                                       "fewer of them or add histories that excite them differently",
+                                       fmt::join(names, ", "), sv[0] / sv[n - 1]));
+  }
+  // s² (JᵀJ)⁻¹ with s² the residual variance per degree of freedom.
+  const double s2 = res.m > n ? out.objective / static_cast<double>(res.m - n) : 0.0;
+  const MatrixXd cov_s = svd.matrixV() * sv.cwiseAbs2().cwiseInverse().asDiagonal() * svd.matrixV().transpose() * s2;
+  const MatrixXd cov = col.cwiseInverse().asDiagonal() * cov_s * col.cwiseInverse().asDiagonal();
+  out.std_errors = cov.diagonal().cwiseSqrt();
+  out.correlation = cov;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = out.std_errors[i] * out.std_errors[j];
+      out.correlation(i, j) = d > 0.0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+}
+
+std::vector<ChannelFit> channel_fits(const std::vector<QsHistory>& histories, const aero::QsCoefficients& start,
+                                     const aero::QsCoefficients& fitted) {
+  std::vector<ChannelFit> out;
+  for (std::size_t hi = 0; hi < histories.size(); ++hi) {
+    const QsHistory& h = histories[hi];
+    const auto p0 = predict(h, start), p1 = predict(h, fitted);
+    for (std::size_t ch = 0; ch < h.channels.size(); ++ch) {
+      const auto& d = h.channels[ch].measured;
+      ChannelFit f;
+      f.history = hi;
+      f.channel = h.channels[ch].name;
+      f.unit = h.channels[ch].unit;
+      f.rms_data = rms(d);
+      std::vector<double> e0(d.size()), e1(d.size());
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        e0[i] = p0[ch][i] - d[i];
+        e1[i] = p1[ch][i] - d[i];
+      }
+      f.rms_error_start = rms(e0);
+      f.rms_error = rms(e1);
+      f.mean_data = mean(d);
+      f.mean_start = mean(p0[ch]);
+      f.mean_fit = mean(p1[ch]);
+      out.push_back(f);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+FitResult fit_qs(const std::vector<QsHistory>& histories, const aero::QsCoefficients& start,
+                 const FitSettings& settings) {
+  const Residuals res = make_residuals(histories, start, settings);
+  const int n = static_cast<int>(settings.free.size());
   FitResult out;
   out.start = start;
   out.free = settings.free;
@@ -232,62 +307,8 @@ FitResult fit_qs(const std::vector<QsHistory>& histories, const aero::QsCoeffici
   for (int j = 0; j < n; ++j)
     if (bounded.squared[static_cast<std::size_t>(j)] && x[j] < 1e-9)
       out.at_bound.push_back(settings.free[static_cast<std::size_t>(j)]);
-
-  // Identifiability and uncertainty from the Jacobian at the solution, columns scaled to unit
-  // norm so that the singular values compare directions, not units.
-  const MatrixXd J = res.jacobian(x);
-  const VectorXd col = J.colwise().norm().transpose();
-  for (int j = 0; j < n; ++j)
-    if (!(col[j] > 0.0))
-      throw CalibrationError(fmt::format("calibration: the histories do not depend on '{}' (nothing in the data "
-                                         "changes with it): remove it from 'fit'", settings.free[static_cast<std::size_t>(j)]));
-  const MatrixXd Js = J * col.cwiseInverse().asDiagonal();
-  Eigen::JacobiSVD<MatrixXd> svd(Js, Eigen::ComputeThinV);
-  const VectorXd sv = svd.singularValues();
-  if (sv[n - 1] < 1e-9 * sv[0]) {
-    const VectorXd v = svd.matrixV().col(n - 1);
-    std::vector<std::string> names;
-    for (int j = 0; j < n; ++j)
-      if (std::abs(v[j]) > 0.2) names.push_back(settings.free[static_cast<std::size_t>(j)]);
-    throw CalibrationError(fmt::format("calibration: these histories cannot tell {} apart (condition {:.3g}): fit "
-                                       "fewer of them or add histories that excite them differently",
-                                       fmt::join(names, ", "), sv[0] / sv[n - 1]));
-  }
-  const double s2 = res.m > n ? out.objective / static_cast<double>(res.m - n) : 0.0;
-  const VectorXd inv_sv2 = sv.cwiseAbs2().cwiseInverse();
-  const MatrixXd cov_s = svd.matrixV() * inv_sv2.asDiagonal() * svd.matrixV().transpose() * s2;
-  const MatrixXd cov = col.cwiseInverse().asDiagonal() * cov_s * col.cwiseInverse().asDiagonal();
-  out.std_errors = cov.diagonal().cwiseSqrt();
-  out.correlation = cov;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double d = out.std_errors[i] * out.std_errors[j];
-      out.correlation(i, j) = d > 0.0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
-    }
-
-  for (std::size_t hi = 0; hi < histories.size(); ++hi) {
-    const QsHistory& h = histories[hi];
-    const auto p0 = predict(h, start), p1 = predict(h, out.coefficients);
-    for (std::size_t ch = 0; ch < h.channels.size(); ++ch) {
-      const auto& d = h.channels[ch].measured;
-      ChannelFit f;
-      f.history = hi;
-      f.channel = h.channels[ch].name;
-      f.unit = h.channels[ch].unit;
-      f.rms_data = rms(d);
-      std::vector<double> e0(d.size()), e1(d.size());
-      for (std::size_t i = 0; i < d.size(); ++i) {
-        e0[i] = p0[ch][i] - d[i];
-        e1[i] = p1[ch][i] - d[i];
-      }
-      f.rms_error_start = rms(e0);
-      f.rms_error = rms(e1);
-      f.mean_data = mean(d);
-      f.mean_start = mean(p0[ch]);
-      f.mean_fit = mean(p1[ch]);
-      out.channels.push_back(f);
-    }
-  }
+  uncertainty(res, x, out);
+  out.channels = channel_fits(histories, start, out.coefficients);
   return out;
 }
 

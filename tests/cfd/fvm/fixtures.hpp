@@ -3,11 +3,13 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <random>
 #include <string>
 
 #include <memory>
 
+#include "flapsim/cfd/fvm/analytic.hpp"
 #include "flapsim/cfd/fvm/flow_solver.hpp"
 #include "flapsim/cfd/mesh/mesh.hpp"
 #include "flapsim/cfd/mesh/mesh_union.hpp"
@@ -54,6 +56,23 @@ inline BoundaryCondition inlet(VelocityFunction v) {
 inline BoundaryCondition outlet(double p = 0.0) { return {BcType::pressure_outlet, {}, p, "outlet"}; }
 inline BoundaryCondition uniform_inlet(const Vec3& u) {
   return inlet([u](const Vec3&, double) { return u; });
+}
+
+/// Taylor-Green vortices `tg` on n x n cells of [0, pi]^2 with the exact velocity on the boundary,
+/// advanced under `model` (its fluid and boundaries set here) from the exact start to `end` in
+/// steps of dt: the velocity per cell.
+inline std::vector<Vec3> taylor_green_velocity(const analytic::TaylorGreen& tg, int n, FlowModel model, double dt,
+                                               double end) {
+  const Mesh m = rectangle(n, n, 0.0, 0.0, std::numbers::pi, std::numbers::pi);
+  model.fluid = {tg.density, tg.viscosity};
+  const BoundaryCondition exact = inlet([tg](const Vec3& x, double t) { return tg.velocity(x, t); });
+  model.boundaries = conditions(m, {{"imin", exact}, {"imax", exact}, {"jmin", exact}, {"jmax", exact}});
+  FlowSolver solver(m, model);
+  FlowState s = solver.initial_state([&](const Vec3& x) { return tg.velocity(x, 0.0); },
+                                     [&](const Vec3& x) { return tg.pressure(x, 0.0); });
+  const int steps = static_cast<int>(std::lround(end / dt));
+  for (int k = 0; k < steps; ++k) solver.advance(s, dt);
+  return s.velocity;
 }
 
 /// A background ("bg") and one child block ("child"), joined into one mesh, with the overset

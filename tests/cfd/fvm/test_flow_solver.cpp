@@ -492,10 +492,7 @@ TEST(Analytic, TaylorGreenVorticesSolveTheNavierStokesEquations) {
 // from the exact start; the velocity field against a reference run.
 std::vector<Vec3> taylor_green_run(int outer, int correctors, double alpha_u, double alpha_p, double dt,
                                    double viscosity = 0.01, double end = 2.0) {
-  const analytic::TaylorGreen tg{1.0, viscosity};
-  const Mesh m = rectangle(24, 24, 0.0, 0.0, std::numbers::pi, std::numbers::pi);
   FlowModel model;
-  model.fluid = {tg.density, tg.viscosity};
   model.discretisation.time = TimeScheme::euler;
   model.coupling.max_outer_iterations = outer;
   model.coupling.first_step_outer_iterations = outer;
@@ -504,14 +501,7 @@ std::vector<Vec3> taylor_green_run(int outer, int correctors, double alpha_u, do
   model.coupling.velocity_relaxation = alpha_u;
   model.coupling.pressure_relaxation = alpha_p;
   tight_linear_solvers(model);
-  const BoundaryCondition exact = inlet([tg](const Vec3& x, double t) { return tg.velocity(x, t); });
-  model.boundaries = conditions(m, {{"imin", exact}, {"imax", exact}, {"jmin", exact}, {"jmax", exact}});
-  FlowSolver solver(m, model);
-  FlowState s = solver.initial_state([&](const Vec3& x) { return tg.velocity(x, 0.0); },
-                                     [&](const Vec3& x) { return tg.pressure(x, 0.0); });
-  const int steps = static_cast<int>(std::lround(end / dt));
-  for (int k = 0; k < steps; ++k) solver.advance(s, dt);
-  return s.velocity;
+  return taylor_green_velocity(analytic::TaylorGreen{1.0, viscosity}, 24, model, dt, end);
 }
 
 double max_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
