@@ -16,6 +16,13 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
+// The Jacobian's type for the SVD: at most 16 columns (qs_parameter_names() has 12). Not
+// Eigen::MatrixXd on purpose: gmsh (libgmsh.so) instantiates JacobiSVD<MatrixXd> itself, and an
+// executable's instantiation of the same template interposes gmsh's at run time; under
+// AddressSanitizer Eigen's allocation differs between the two, and gmsh then frees memory our
+// copy allocated (found: bad-free in GFace::computeMeanPlane). A distinct type keeps them apart.
+using SvdMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, Eigen::Dynamic, 16>;
+
 // The CoP law of `c` as the constants of the linear form x_cp/c = a + b |α|/π (Eqs. 2.20, 2.21).
 std::pair<double, double> linear_cop(const aero::QsCoefficients& c) {
   switch (c.cop) {
@@ -148,6 +155,7 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 const std::vector<std::string>& qs_parameter_names() {
+  static_assert(SvdMatrix::MaxColsAtCompileTime >= 12, "SvdMatrix must hold every fittable coefficient");
   static const std::vector<std::string> names = {"CL1",   "CL2",  "CL3",   "CD_max", "CD0",        "C_rot",
                                                  "C_rd",  "C_add", "C_nc", "x_rot",  "cop_offset", "cop_slope"};
   return names;
@@ -212,8 +220,8 @@ void uncertainty(const Residuals& res, const VectorXd& x, FitResult& out) {
     if (!(col[j] > 0.0))
       throw CalibrationError(fmt::format("calibration: the histories do not depend on '{}' (nothing in the data "
                                          "changes with it): remove it from 'fit'", res.free[static_cast<std::size_t>(j)]));
-  const MatrixXd Js = J * col.cwiseInverse().asDiagonal();
-  Eigen::JacobiSVD<MatrixXd> svd(Js, Eigen::ComputeThinV);
+  const SvdMatrix Js = J * col.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<SvdMatrix> svd(Js, Eigen::ComputeThinV);
   const VectorXd sv = svd.singularValues();
   if (sv[n - 1] < 1e-9 * sv[0]) {
     const VectorXd v = svd.matrixV().col(n - 1);
