@@ -90,12 +90,18 @@ CoupledStep SectionCoupling::step(double dt) {
     loads = hinge_loads(t_new);
   };
   auto check = [&](double theta, const char* what) {
-    if (!std::isfinite(theta) || std::abs(theta) > settings_.divergence_angle)
+    if (!std::isfinite(theta) || std::abs(theta) > settings_.divergence_angle) {
+      // Both usual causes, with the last flow step's convergence to tell them apart: once the
+      // motion is violent no flow step converges, so it cannot decide alone.
+      const cfd::fvm::IterationReport& f = current_.flow.flow;
       throw SimulationError(fmt::format(
-          "coupled pitch diverged at t = {:.6g} s: theta = {:.4g} rad ({}; |theta| limit {} rad). A fluid added "
-          "inertia larger than the section's makes the staggered scheme unstable (Sec. 2.3.6): use coupling.scheme: "
-          "strong",
-          t_new, theta, what, settings_.divergence_angle));
+          "coupled pitch diverged at t = {:.6g} s: theta = {:.4g} rad ({}; |theta| limit {} rad); the last flow step "
+          "{} (continuity residual {:.3g} after {} outer iterations). A fluid added inertia larger than the "
+          "section's makes the staggered scheme unstable (Sec. 2.3.6): use coupling.scheme: strong; flow steps that "
+          "do not converge give wrong hinge moments: raise flow.solver.outer_iterations",
+          t_new, theta, what, settings_.divergence_angle, f.converged ? "converged" : "did not converge",
+          f.continuity_residual, f.outer_iterations));
+    }
   };
 
   if (model_.pitch) {  // active mode: the pitch is prescribed, the flow only reports
