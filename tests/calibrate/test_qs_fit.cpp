@@ -178,9 +178,11 @@ TEST(QsHistory, SectionChannelsAreTheSectionQsLoadsTheCoupledRunReports) {
     theta.push_back({0.6 * std::sin(600.0 * t.back()), 360.0 * std::cos(600.0 * t.back()),
                      -2.16e5 * std::sin(600.0 * t.back())});
   }
-  std::map<std::string, std::vector<double>> dummy;
-  for (const char* n : {"lift", "drag", "hinge_moment"}) dummy[n] = std::vector<double>(t.size(), 1.0);
-  const QsHistory h = section_history("s", q, m, t, theta, dummy);
+  // predict() reads only the motion and the channel weights; the measured values are not used
+  // here, but each channel needs a column of the history's length.
+  std::map<std::string, std::vector<double>> unused_measurements;
+  for (const char* n : {"lift", "drag", "hinge_moment"}) unused_measurements[n] = std::vector<double>(t.size(), 1.0);
+  const QsHistory h = section_history("s", q, m, t, theta, unused_measurements);
   const auto p = predict(h, qs.coefficients);
   for (std::size_t i = 0; i < t.size(); ++i) {
     const fsi::SectionQsLoads l = fsi::section_qs_loads(q, m, t[i], {theta[i].value, theta[i].rate}, theta[i].accel);

@@ -95,9 +95,9 @@ std::string channel_unit(const std::string& channel, bool section) {
   return moment ? (section ? "N*m/m" : "N*m") : (section ? "N/m" : "N");
 }
 
-// Measured channels, windowed: the requested ones (all must be present), or the defaults that are.
+// Measured channels over all rows: the requested ones (all must be present), or the defaults that are.
 std::map<std::string, std::vector<double>> measured_channels(const HistorySource& s, const io::CsvTable& table,
-                                                             bool section, const std::vector<std::size_t>& keep) {
+                                                             bool section) {
   const std::vector<std::string> defaults = {"lift", "drag", "hinge_moment"};
   std::map<std::string, std::vector<double>> out;
   for (const auto& ch : s.channels.empty() ? defaults : s.channels) {
@@ -112,10 +112,7 @@ std::map<std::string, std::vector<double>> measured_channels(const HistorySource
                                     column_names(ch, section).front(), channel_unit(ch, section),
                                     fmt::join(table.headers(), ", ")));
     }
-    const std::vector<double> v = table.column(*column, channel_unit(ch, section));
-    std::vector<double> w;
-    for (std::size_t i : keep) w.push_back(v[i]);
-    out[ch] = std::move(w);
+    out[ch] = table.column(*column, channel_unit(ch, section));
   }
   if (out.empty())
     throw ConfigError(fmt::format("{}: no load column (lift, drag, hinge moment) in {}", s.where, table.file()));
@@ -143,6 +140,13 @@ template <class T>
 std::vector<T> pick(const std::vector<T>& v, const std::vector<std::size_t>& keep) {
   std::vector<T> out;
   for (std::size_t i : keep) out.push_back(v[i]);
+  return out;
+}
+
+std::map<std::string, std::vector<double>> pick(const std::map<std::string, std::vector<double>>& m,
+                                                const std::vector<std::size_t>& keep) {
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [k, v] : m) out[k] = pick(v, keep);
   return out;
 }
 
@@ -183,7 +187,7 @@ QsHistory read_run(const HistorySource& s) {
   if (kind == "wing") {
     const config::WingCase wc = config::load_wing_case(case_file, overrides);
     return wing_history(label, wc.model, t, pick(angle_samples(table, "phi", t_all), keep),
-                        pick(angle_samples(table, "theta", t_all), keep), measured_channels(s, table, false, keep));
+                        pick(angle_samples(table, "theta", t_all), keep), pick(measured_channels(s, table, false), keep));
   }
   if (kind == "fsi") {
     const fsi::FsiCase fc = fsi::load_fsi_case(case_file, overrides);
@@ -191,7 +195,7 @@ QsHistory read_run(const HistorySource& s) {
       throw ConfigError(fmt::format("{}: {}: the run's case has no 'qs:' section, which gives the section's chord "
                                     "and pitch axis", s.where, case_file));
     return section_history(label, *fc.qs, fc.section, t, pick(angle_samples(table, "theta", t_all), keep),
-                           measured_channels(s, table, true, keep));
+                           pick(measured_channels(s, table, true), keep));
   }
   throw ConfigError(fmt::format("{}: {}: a '{}' run: calibration reads flapsim wing and flapsim fsi runs", s.where,
                                 s.run, kind));
@@ -203,12 +207,10 @@ QsHistory read_data(const HistorySource& s) {
   const std::vector<double> t_all = table.column("t", "s");
   // Columns first, so that a missing one is named even in a file too short to fit.
   const auto phi = angle_samples(table, "phi", t_all), theta = angle_samples(table, "theta", t_all);
-  std::vector<std::size_t> all(t_all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  measured_channels(s, table, false, all);
+  const auto measured = measured_channels(s, table, false);
   const auto keep = window(s, t_all, s.from, s.to, s.data);
   return wing_history(fmt::format("{} ({})", s.name, s.data), wc.model, pick(t_all, keep), pick(phi, keep),
-                      pick(theta, keep), measured_channels(s, table, false, keep));
+                      pick(theta, keep), pick(measured, keep));
 }
 
 }  // namespace

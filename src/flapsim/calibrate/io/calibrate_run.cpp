@@ -63,10 +63,9 @@ nlohmann::json results(const CalibrationCase& c, const std::vector<QsHistory>& h
   r["at_bound"] = f.at_bound;
   nlohmann::json chans = nlohmann::json::array();
   for (const ChannelFit& ch : f.channels) {
-    const std::string u = ch.unit;
     chans.push_back({{"history", c.sources[ch.history].name},
                      {"channel", ch.channel},
-                     {"unit", u},
+                     {"unit", ch.unit},
                      {"rms_data", ch.rms_data},
                      {"rms_error_start", ch.rms_error_start},
                      {"rms_error", ch.rms_error},
