@@ -37,14 +37,15 @@ flapsim_cfd_test_module(cfd_mesh cfd/mesh/test_mesh_geometry.cpp cfd/mesh/test_r
 flapsim_cfd_test_module(cfd_io_lib cfd/io/test_gmsh.cpp cfd/io/test_cgns.cpp)
 # test_cgns.cpp writes a structured zone through the CGNS library itself.
 target_link_libraries(flapsim_cfd_io_lib_tests PRIVATE ${CGNS_LIBRARY})
-flapsim_cfd_test_module(cfd_generate cfd/generate/test_generators.cpp)
+flapsim_cfd_test_module(cfd_generate cfd/generate/test_generators.cpp
+  cfd/generate/test_wing_block.cpp)
 flapsim_cfd_test_module(cfd_io_text cfd/io/test_fluent.cpp cfd/io/test_plot3d.cpp
   cfd/io/test_vtk_legacy.cpp cfd/io/test_vtu.cpp cfd/io/test_tecplot.cpp)
 flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
   cfd/overset/test_hole_cutting.cpp cfd/overset/test_assembly.cpp)
 # CFD tier (issue 5): the incompressible flow solver against exact solutions.
 flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overset_flow.cpp cfd/fvm/test_immersed_boundary.cpp
-  cfd/fvm/test_flow_cases.cpp cfd/fvm/test_flow_simulation.cpp)
+  cfd/fvm/test_flow_cases.cpp cfd/fvm/test_flow_simulation.cpp cfd/fvm/test_mesh_robustness.cpp)
 # Fluid-structure coupling (issue 12): the pitching section driven by the flow.
 flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_section_coupling.cpp fsi/test_section_qs.cpp)
 target_link_libraries(flapsim_fsi_tests PRIVATE flapsim_fsi)

@@ -52,6 +52,11 @@ void register_cfd(CLI::App& app) {
         spdlog::warn("{} of {} time steps stopped at solver.outer_iterations before solver.tolerance: their "
                      "iteration error does not fall with the time step; raise solver.outer_iterations",
                      r["steps_not_converged"].get<long>(), r["steps"].get<long>());
+      if (r["mesh_quality"]["chained_donors"].get<long>() > 0)
+        spdlog::warn("{} fringe cells interpolate from cells that are themselves fringe cells: the overlap of "
+                     "the blocks is thinner than their cells, which can make the solution grow; widen the "
+                     "child's transition_width (about three background cells) or refine its outer cells",
+                     r["mesh_quality"]["chained_donors"].get<long>());
       if (r.contains("strouhal")) spdlog::info("Strouhal number {:.4g}", r["strouhal"].get<double>());
       if (r.contains("motion_assembly_fraction") && c.blocks.size() > 1)
         spdlog::info("grid motion and overset assembly: {:.1f} % of the run time",

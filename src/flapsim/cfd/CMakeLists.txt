@@ -32,6 +32,9 @@ add_library(flapsim_cfd
   generate/o_grid.cpp
   generate/disc.cpp
   generate/plate_wing.cpp
+  generate/wing_surface.cpp
+  generate/prism_layers.cpp
+  generate/wing_block.cpp
   generate/channel_cylinder.cpp
   generate/distorted_channel.cpp
   io/fluent_reader.cpp

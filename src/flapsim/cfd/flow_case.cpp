@@ -207,6 +207,16 @@ FlowCase load_flow_case(const std::string& file,
                         ? fvm::GradientScheme::gauss
                         : fvm::GradientScheme::least_squares;
     disc.non_orthogonal_correction = s->boolean_or("non_orthogonal_correction", true);
+    disc.non_orthogonal_limit =
+        s->quantity_or("non_orthogonal_limit", kOne, disc.non_orthogonal_limit, Bounds::closed(0.0, 1.0));
+    // A number, or `off` for the unlimited (4.17) of the dissertation.
+    if (s->has("skewness_limit") && s->string("skewness_limit") == "off")
+      disc.skewness_limit = std::numeric_limits<double>::infinity();
+    else
+      disc.skewness_limit = s->quantity_or("skewness_limit", kOne, disc.skewness_limit, Bounds::positive());
+    pvc.non_orthogonal_correctors = s->has("non_orthogonal_correctors")
+                                        ? s->integer_or("non_orthogonal_correctors", 0, 0, 10)
+                                        : pvc.non_orthogonal_correctors;
     pvc.high_order_face_interpolation =
         s->choice_or("face_interpolation", {"high-order", "midpoint"}, "high-order") == "high-order";
     pvc.small_time_step_fix = s->boolean_or("small_time_step_fix", true);

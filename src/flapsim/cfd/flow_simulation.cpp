@@ -126,6 +126,8 @@ int FlowSimulation::find_block(const std::string& name) const {
   throw ConfigError(fmt::format("{}: no block '{}' (blocks: {})", case_.file, name, names));
 }
 
+long FlowSimulation::chained_donors() const { return impl_->grid ? impl_->assembly.chained_donors : 0; }
+
 std::size_t FlowSimulation::mesh_memory_bytes() const {
   std::size_t bytes = impl_->join.mesh.memory_bytes();
   for (const auto& bm : impl_->meshes) bytes += bm.memory_bytes();

@@ -77,6 +77,9 @@ class FlowSimulation {
   const std::vector<int>& immersed_blocks() const { return immersed_blocks_; }
   /// The immersed block each immersed face belongs to (solver().immersed_faces() order).
   const std::vector<int>& immersed_owner() const { return immersed_owner_; }
+  /// Fringe cells of the current assembly whose host cell is itself a fringe cell (0 without
+  /// overset): an overlap thinner than the cells, where receivers interpolate from receivers.
+  long chained_donors() const;
   /// Bytes of the meshes, the overset grid and the assembly (without the solver's).
   std::size_t mesh_memory_bytes() const;
 

@@ -15,6 +15,9 @@
 #include "flapsim/cfd/generate/distorted_channel.hpp"
 #include "flapsim/cfd/generate/o_grid.hpp"
 #include "flapsim/cfd/generate/plate_wing.hpp"
+#include "flapsim/cfd/generate/wing_block.hpp"
+#include "flapsim/config/sections.hpp"
+#include "flapsim/config/wing_case.hpp"
 #include "flapsim/cfd/io/mesh_file.hpp"
 #include "flapsim/cfd/mesh/renumbering.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
@@ -160,15 +163,55 @@ mesh::Deformation parse_deformation(const Node& n, int dim) {
   return f;
 }
 
+// The wing block's section: the planform from a wing case (the wing tier's own definition) or
+// given here with the wing case's keys.
+mesh::ElementBlock generate_wing_block(const Node& g, const fs::path& base) {
+  if (g.has("wing_case") == g.has("planform"))
+    g.fail("", "give exactly one of 'wing_case' (a wing case file) or 'planform'");
+  aero::Planform planform;
+  if (g.has("wing_case")) {
+    fs::path file = g.string("wing_case");
+    if (file.is_relative()) file = base / file;
+    try {
+      planform = config::load_wing_case(file.string()).model.planform;
+    } catch (const Error& e) {
+      g.fail("wing_case", e.what());
+    }
+  } else {
+    planform = config::parse_planform(g.child("planform"), base.string(), std::nullopt);
+  }
+  generate::WingBlockParams p;
+  p.thickness = g.quantity("thickness", kLength, Bounds::positive());
+  p.cells_per_chord = g.quantity_or("cells_per_chord", kOne, p.cells_per_chord, Bounds::closed(2.0, 1000.0));
+  p.edge_segments = g.integer_or("edge_segments", p.edge_segments, 2, 64);
+  if (g.has("layers")) {
+    const Node l = g.child("layers");
+    p.layers = l.integer_or("count", p.layers, 1, 100);
+    p.growth = l.quantity_or("growth", kOne, p.growth, Bounds::closed(1.0, 3.0));
+    p.first_layer = l.quantity_or("first", kLength, 0.0, Bounds::positive());
+    l.finish();
+  }
+  p.margin = g.quantity_or("margin", kLength, 0.0, Bounds::positive());
+  p.far_size = g.quantity_or("far_size", kLength, 0.0, Bounds::positive());
+  p.side_patches = g.choice_or("box_patches", {"outer", "sides"}, "outer") == "sides";
+  try {
+    return generate::wing_block(planform, p);
+  } catch (const ConfigError& e) {
+    g.fail("", e.what());
+  }
+}
+
 // A block from one of the generators; `g` is the `generate:` section.
-mesh::ElementBlock generate_block(const Node& g, const std::string& name) {
+mesh::ElementBlock generate_block(const Node& g, const std::string& name, const fs::path& base) {
   const std::string type = g.choice_or(
       "type",
       {"box", "o-grid", "ellipse-o-grid", "plate-wing", "carved-box", "channel-cylinder",
-       "distorted-channel", "disc"},
+       "distorted-channel", "disc", "wing"},
       "box");
   mesh::ElementBlock b;
-  if (type == "box" || type == "carved-box") {
+  if (type == "wing") {
+    b = generate_wing_block(g, base);
+  } else if (type == "box" || type == "carved-box") {
     // Dimension from the number of cell counts.
     const bool simplex = type == "box" ? g.boolean_or("simplex", false) : false;
     const std::size_t given = g.list_size("cells");
@@ -309,7 +352,7 @@ std::vector<OversetBlockInput> load_overset_blocks(const Node& blocks, const fs:
         in.source = "file " + p.string();
       } else {
         const Node g = b.child("generate");
-        m = mesh::Mesh::from_elements(generate_block(g, name));
+        m = mesh::Mesh::from_elements(generate_block(g, name, base));
         in.source = "generate";
       }
     } catch (const IoError& e) {

@@ -30,6 +30,16 @@ struct Discretisation {
   ConvectionScheme convection = ConvectionScheme::linear_upwind;
   GradientScheme gradient = GradientScheme::gauss;
   bool non_orthogonal_correction = true;  ///< the explicit bracket of Eq. (4.6)
+  /// Bound on the (4.6) bracket relative to the implicit difference u_N - u_P at each face: the
+  /// psi of OpenFOAM's `limited psi` (|bracket| <= psi / (1 - psi) |u_N - u_P|). 1: unlimited.
+  /// The lagged bracket is the larger part on faces 60-70 degrees non-orthogonal (gmsh's
+  /// tetrahedra) and, unlimited, lets SIMPLE grow there.
+  double non_orthogonal_limit = 1.0;
+  /// Bound on the gain of the lagged (4.17) skewness corrections per cell (FvGeometry::build):
+  /// below 1 the lagged-gradient iteration contracts. At 1 no shipped hexahedral, O-grid or
+  /// triangle mesh is touched, and gmsh's tetrahedra converge. Infinity: unlimited (the
+  /// dissertation's).
+  double skewness_limit = 1.0;
 };
 
 /// Pressure-velocity coupling: SIMPLE steps 1-5 (Eqs. 4.8-4.12) with Rhie-Chow faces (4.13).
@@ -52,6 +62,12 @@ struct PressureVelocityCoupling {
   /// correctors (Issa 1986; icoFoam's nCorrectors), each after adding the neighbours' share of
   /// the last velocity correction. Needs pressure_relaxation = 1 (PISO does not relax).
   int pressure_correctors = 1;
+  /// Extra solves of each pressure correction with the part of the faces' p' flux that the
+  /// matrix leaves out (k = S - A d / (d . n), explicit; OpenFOAM's nNonOrthogonalCorrectors).
+  /// -1: automatic, one on meshes with tetrahedra or pyramids (faces 40-70 degrees
+  /// non-orthogonal; SIMPLE diverged there without it unless the pressure was relaxed hard),
+  /// none otherwise. The converged solution does not depend on the count.
+  int non_orthogonal_correctors = -1;
   linear::LinearSolverSettings momentum_solver{linear::Method::bicgstab,
                                                linear::Preconditioner::ilu0, 1e-3, 1e-30, 200, 30};
   /// BoomerAMG inside BiCGStab rather than alone: the interpolation rows of overset grids make

@@ -13,6 +13,16 @@
 namespace flapsim::cfd::fvm {
 
 namespace {
+// Whether the pressure correction gets a non-orthogonal corrector by default: on meshes with
+// tetrahedra or pyramids (faces 40-70 degrees non-orthogonal everywhere), where SIMPLE with the
+// default relaxation diverged without one even on a structured tetrahedral cube; hexahedral,
+// prism-only and 2D meshes keep the single solve (their converged solutions are the same).
+bool needs_non_orthogonal_corrector(const mesh::Mesh& m) {
+  for (Index c = 0; c < m.n_cells(); ++c)
+    if (m.cell_type(c) == mesh::CellType::tetra || m.cell_type(c) == mesh::CellType::pyramid) return true;
+  return false;
+}
+
 
 // Coefficients of the time derivative (c0 phi^n + c1 phi^{n-1} + c2 phi^{n-2}) / dt.
 struct TimeCoefficients {
@@ -56,6 +66,8 @@ struct FlowSolver::Work {
   std::vector<Vec3> grad_pc;
   std::vector<Vec3> scratch;
   std::vector<double> volume_over_a;       // V / a_P (relaxed)
+  std::vector<double> nonorth_flux;  // explicit non-orthogonal part of the flux correction
+  linear::Vector pc_rhs_base;
   std::vector<double> transient_weight;    // rho V / (dt a_P): the transient share of u_pred
   std::vector<double> grid_flux;           // F_g per face
   std::vector<double> relaxation_memory;   // (1 - alpha) (F - ubar . S) per face
@@ -89,8 +101,9 @@ GridMotion move_mesh(mesh::Mesh& m, std::vector<Vec3> new_points, double dt) {
 }
 
 FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
-    : mesh_(m), model_(std::move(model)), geometry_(FvGeometry::build(m)),
-      work_(std::make_unique<Work>(m)) {
+    : mesh_(m), model_(std::move(model)),
+      geometry_(FvGeometry::build(m, model_.discretisation.skewness_limit)),
+      work_(std::make_unique<Work>(m)), auto_non_orthogonal_correctors_(needs_non_orthogonal_corrector(m) ? 1 : 0) {
   if (!(model_.fluid.density > 0.0) || !(model_.fluid.viscosity > 0.0))
     throw ConfigError("flow model: density and viscosity must be positive");
   if (model_.coupling.pressure_correctors < 1 || model_.coupling.pressure_correctors > 20)
@@ -128,6 +141,7 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
   w.grad_pc.assign(nc, Vec3::Zero());
   w.scratch.assign(nc, Vec3::Zero());
   w.volume_over_a.assign(nc, 0.0);
+  w.nonorth_flux.assign(static_cast<std::size_t>(m.n_faces()), 0.0);
   w.transient_weight.assign(nc, 0.0);
   w.grid_flux.assign(nf, 0.0);
   w.relaxation_memory.assign(nf, 0.0);
@@ -504,6 +518,29 @@ void FlowSolver::neighbour_correction(FlowState& s) {
   interpolate_fringe(s.velocity);
 }
 
+void FlowSolver::pressure_correction_gradient(const linear::Vector& pc_values) {
+  const mesh::Mesh& m = mesh_;
+  const FvGeometry& g = geometry_;
+  Work& w = *work_;
+  const Index ni = m.n_internal_faces();
+  const Index nc = m.n_cells();
+  // p' on the boundary: 0 at pressure outlets, zero normal gradient elsewhere.
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const mesh::Patch& patch = m.patches()[pi];
+    const bool outlet = model_.boundaries[pi].type == BcType::pressure_outlet;
+    for (Index f = patch.start; f < patch.start + patch.size; ++f)
+      w.pc_boundary[f - ni] = outlet ? 0.0 : pc_values[m.face_owner(f)];
+  }
+  std::span<const double> pc(pc_values.data(), static_cast<std::size_t>(nc));
+  if (model_.discretisation.gradient == GradientScheme::least_squares)
+    least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
+  else
+    gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
+  // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
+  for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_pc[i] = pc[immersed_[i].cell];
+  correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
+}
+
 void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, IterationReport& report) {
   const mesh::Mesh& m = mesh_;
   const FvGeometry& g = geometry_;
@@ -705,10 +742,56 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     w.pc_rhs[pin] = 0.0;
   }
   w.pc.setZero();
-  const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
-  report.pressure_iterations += pst.iterations;
-  if (!pst.converged) ++report.linear_not_converged;
-  if (!std::isfinite(pst.final_residual)) report.finite = false;
+  std::fill(w.nonorth_flux.begin(), w.nonorth_flux.end(), 0.0);
+  const int nonorth = pvc.non_orthogonal_correctors >= 0 ? pvc.non_orthogonal_correctors
+                     : auto_non_orthogonal_correctors_;
+  if (nonorth > 0) w.pc_rhs_base = w.pc_rhs;
+  for (int corrector = 0; corrector <= nonorth; ++corrector) {
+    if (corrector > 0) {
+      // Non-orthogonal correctors: the part k = S - A d / (d . n) of each face that the matrix
+      // leaves out, explicit with the last correction's gradient (OpenFOAM's
+      // nNonOrthogonalCorrectors). Without it, a p' that the faces of a tetrahedral mesh see at
+      // up to 60-70 degrees undercorrects some fluxes and overcorrects others, and SIMPLE
+      // diverges unless the pressure is relaxed hard.
+      pressure_correction_gradient(w.pc);
+      w.pc_rhs = w.pc_rhs_base;
+      for (Index f = 0; f < ni; ++f) {
+        if (skip_face(f)) continue;
+        const Index p = m.face_owner(f);
+        const Index n = m.face_neighbour(f);
+        const double lam = g.lambda[f];
+        const Vec3 d = m.cell_centroid(n) - m.cell_centroid(p);
+        const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
+        const double coef = (1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n];
+        w.nonorth_flux[f] = coef * kf.dot((1.0 - lam) * w.grad_pc[p] + lam * w.grad_pc[n]);
+      }
+      for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+        if (model_.boundaries[pi].type != BcType::pressure_outlet) continue;
+        const mesh::Patch& patch = m.patches()[pi];
+        for (Index f = patch.start; f < patch.start + patch.size; ++f) {
+          const Index p = m.face_owner(f);
+          const Vec3 d = m.face_centroid(f) - m.cell_centroid(p);
+          const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
+          w.nonorth_flux[f] = w.volume_over_a[p] * kf.dot(w.grad_pc[p]);
+        }
+      }
+      // The corrected flux is F* - k (p'_N - p'_P) - e: e enters continuity as a source.
+      auto takes = [&](Index c) {
+        return c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c)));
+      };
+      for (Index f = 0; f < nf; ++f) {
+        const double e = w.nonorth_flux[f];
+        if (e == 0.0) continue;
+        const Index p = m.face_owner(f);
+        if (takes(p)) w.pc_rhs[p] += e;
+        if (f < ni && takes(m.face_neighbour(f))) w.pc_rhs[m.face_neighbour(f)] -= e;
+      }
+    }
+    const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
+    report.pressure_iterations += pst.iterations;
+    if (!pst.converged) ++report.linear_not_converged;
+    if (!std::isfinite(pst.final_residual)) report.finite = false;
+  }
 
   // Step 5, Eq. (4.12): corrections of face fluxes, pressure and cell velocities.
   for (Index f = 0; f < ni; ++f) {
@@ -718,29 +801,19 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     const double lam = g.lambda[f];
     const double k = ((1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n]) * g.area[f] /
                      g.d_dot_n[f];
-    s.flux[f] -= k * (w.pc[n] - w.pc[p]);
+    s.flux[f] -= k * (w.pc[n] - w.pc[p]) + w.nonorth_flux[f];
   }
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     const mesh::Patch& patch = m.patches()[pi];
     const bool outlet = model_.boundaries[pi].type == BcType::pressure_outlet;
     for (Index f = patch.start; f < patch.start + patch.size; ++f) {
       const Index p = m.face_owner(f);
-      if (outlet) s.flux[f] += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f] * w.pc[p];
-      w.pc_boundary[f - ni] = outlet ? 0.0 : w.pc[p];
+      if (outlet) s.flux[f] += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f] * w.pc[p] - w.nonorth_flux[f];
     }
   }
   const double alpha_p = pvc.pressure_relaxation;
   for (Index c = 0; c < nc; ++c) s.pressure[c] += alpha_p * w.pc[c];
-  {
-    std::span<const double> pc(w.pc.data(), static_cast<std::size_t>(nc));
-    if (disc.gradient == GradientScheme::least_squares)
-      least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
-    else
-      gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
-    // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
-    for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_pc[i] = pc[immersed_[i].cell];
-    correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
-  }
+  pressure_correction_gradient(w.pc);
   for (Index c = 0; c < nc; ++c) {
     if (!coupling_.empty() && !coupling_.active(c)) continue;
     Vec3 du = w.volume_over_a[c] * w.grad_pc[c];
@@ -760,6 +833,13 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     interpolate_fringe(s.pressure);
   }
 
+}
+
+double FlowSolver::limit_non_orthogonal(double bracket, double difference) const {
+  const double psi = model_.discretisation.non_orthogonal_limit;
+  if (psi >= 1.0) return bracket;
+  const double bound = psi / (1.0 - psi) * std::abs(difference);
+  return std::clamp(bracket, -bound, bound);
 }
 
 IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transient) {
@@ -842,9 +922,9 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
       }
       if (disc.non_orthogonal_correction) {
         // Eq. (4.6), explicit bracket with the previous iteration's gradients.
-        const double corr = mu * a *
-                            (w.grad_u[k][n].dot(g.t_neighbour[f]) - w.grad_u[k][p].dot(g.t_owner[f])) /
-                            g.d_dot_n[f];
+        const double bracket = limit_non_orthogonal(
+            w.grad_u[k][n].dot(g.t_neighbour[f]) - w.grad_u[k][p].dot(g.t_owner[f]), phi[n] - phi[p]);
+        const double corr = mu * a * bracket / g.d_dot_n[f];
         w.rhs[k][p] += corr;
         w.rhs[k][n] -= corr;
       }
@@ -872,7 +952,9 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
       for (int k = 0; k < dim; ++k) {
         double r = d * ub[k] - mdot * ub[k];
         if (disc.non_orthogonal_correction && type != BcType::symmetry && type != BcType::slip)
-          r -= mu * g.area[f] * w.grad_u[k][p].dot(g.t_owner[f]) / g.d_dot_n[f];
+          r -= mu * g.area[f] *
+               limit_non_orthogonal(w.grad_u[k][p].dot(g.t_owner[f]), ub[k] - s.velocity[p][k]) /
+               g.d_dot_n[f];
         w.rhs[k][p] += r;
       }
     }
@@ -1078,7 +1160,7 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
     if (motion->swept_volumes.size() != static_cast<std::size_t>(m.n_faces()))
       throw ConfigError(fmt::format("grid motion: {} swept volumes for {} faces",
                                     motion->swept_volumes.size(), m.n_faces()));
-    geometry_ = FvGeometry::build(m);
+    geometry_ = FvGeometry::build(m, model_.discretisation.skewness_limit);
     if (motion->face_velocity.size() != static_cast<std::size_t>(m.n_faces()))
       throw ConfigError(fmt::format("grid motion: {} face velocities for {} faces",
                                     motion->face_velocity.size(), m.n_faces()));

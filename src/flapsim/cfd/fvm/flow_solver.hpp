@@ -163,6 +163,10 @@ class FlowSolver {
   template <class T>
   void interpolate_fringe(std::vector<T>& values) const;
   bool skip_face(Index f) const;
+  /// The (4.6) bracket within non_orthogonal_limit of the implicit difference.
+  double limit_non_orthogonal(double bracket, double difference) const;
+  /// Gradient of the pressure correction into work_->grad_pc (its boundary values set first).
+  void pressure_correction_gradient(const linear::Vector& pc);
 
   const mesh::Mesh& mesh_;
   FlowModel model_;
@@ -174,6 +178,7 @@ class FlowSolver {
   std::vector<Vec3> immersed_velocity_;
   void require_coupling() const;
   std::unique_ptr<Work> work_;
+  int auto_non_orthogonal_correctors_ = 0;  ///< used when the model leaves them automatic
 };
 
 }  // namespace flapsim::cfd::fvm

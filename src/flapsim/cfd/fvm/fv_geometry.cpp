@@ -1,6 +1,8 @@
 #include "flapsim/cfd/fvm/fv_geometry.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -9,6 +11,10 @@
 namespace flapsim::cfd::fvm {
 
 FvGeometry FvGeometry::build(const mesh::Mesh& m) {
+  return build(m, std::numeric_limits<double>::infinity());
+}
+
+FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
   FvGeometry g;
   g.dimension = m.dimension();
   const Index nf = m.n_faces();
@@ -38,6 +44,7 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m) {
     g.normal[f] = n;
     g.area[f] = a;
     g.d_dot_n[f] = dn;
+    g.worst_non_orthogonality = std::max(g.worst_non_orthogonality, std::acos(std::min(1.0, dn / d.norm())));
     const Vec3 r1 = xe - xp;
     g.t_owner[f] = r1 - r1.dot(n) * n;
     const double w = 1.0 / d.squaredNorm();
@@ -51,6 +58,23 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m) {
       lsq[nb] += w * d * d.transpose();
     } else {
       g.lambda[f] = 1.0;
+    }
+  }
+  if (std::isfinite(skewness_limit)) {
+    // Gain of each cell's lagged-gradient iteration, then the scale its faces need.
+    std::vector<double> gain(static_cast<std::size_t>(nc), 0.0);
+    for (Index f = 0; f < m.n_internal_faces(); ++f) {
+      const double lam = g.lambda[f];
+      const double w = g.area[f] * g.r_e_prime_e[f].norm() * (std::abs(1.0 - lam) + std::abs(lam));
+      gain[m.face_owner(f)] += w;
+      gain[m.face_neighbour(f)] += w;
+    }
+    for (Index c = 0; c < nc; ++c) gain[c] /= m.cell_volume(c);
+    for (Index f = 0; f < m.n_internal_faces(); ++f) {
+      const double worst = std::max(gain[m.face_owner(f)], gain[m.face_neighbour(f)]);
+      if (worst <= skewness_limit) continue;
+      g.r_e_prime_e[f] *= skewness_limit / worst;
+      ++g.skewness_limited_faces;
     }
   }
   g.lsq_inverse.resize(static_cast<std::size_t>(nc));

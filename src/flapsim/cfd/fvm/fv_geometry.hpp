@@ -28,9 +28,21 @@ struct FvGeometry {
   std::vector<Vec3> t_neighbour;  ///< Eq. (4.6) r_N' - r_N (interior faces)
   std::vector<Mat3> lsq_inverse;  ///< per cell: (sum w d d^T)^-1 of the least-squares gradient
   int dimension = 3;
+  Index skewness_limited_faces = 0;  ///< faces whose r_e'e the limit below scaled down
+  double worst_non_orthogonality = 0;  ///< largest angle between d and n over all faces [rad]
 
   /// Computes every metric; throws MeshError naming the face if d . n <= 0 (a cell centroid
   /// on the wrong side of its face).
+  ///
+  /// `skewness_limit` bounds the skewness corrections of Eq. (4.17). The face values there use
+  /// the previous iteration's gradients, and the Gauss gradient built from them feeds back into
+  /// itself with the gain sum_f A_f |r_e'e| (|1 - lambda| + |lambda|) / V per cell. On skewed
+  /// cells (gmsh's tetrahedra, pyramids: above 1) that lagged iteration grows instead of
+  /// converging and SIMPLE diverges with it. Where a cell's gain exceeds the limit, its faces'
+  /// r_e'e are scaled down to meet it (the smaller factor of a face's two cells); cells below
+  /// it, and regular or mildly skewed meshes, keep the exact (4.17). Infinity: no limit.
+  static FvGeometry build(const mesh::Mesh& mesh, double skewness_limit);
+  /// Without a skewness limit.
   static FvGeometry build(const mesh::Mesh& mesh);
 };
 

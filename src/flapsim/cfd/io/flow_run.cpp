@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <memory>
 
 #include <fmt/format.h>
@@ -148,6 +149,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
               << "," << r.pressure_iterations << "," << assembly_seconds << "," << flow_seconds << "\n";
   };
   FlowFieldWriter fields(dir, sim);
+  long max_chained_donors = sim.chained_donors();  // over the run's assemblies
   auto output = [&](long index) {
     // Steady runs are series in iterations: ParaView would stack datasets of equal time.
     fields.write(index, steady ? static_cast<double>(index) : state.time);
@@ -166,6 +168,11 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     // Linear solves that missed their tolerance in the last outer iteration of a step (steady:
     // of every iteration); a few are harmless, many mean a badly conditioned system.
     summary["linear_solves_not_converged"] = linear_misses;
+    const fvm::FvGeometry& geometry = sim.solver().geometry();
+    summary["mesh_quality"] = {
+        {"worst_non_orthogonality_deg", geometry.worst_non_orthogonality * 180.0 / std::numbers::pi},
+        {"skewness_limited_faces", geometry.skewness_limited_faces},
+        {"chained_donors", max_chained_donors}};
     if (!steady) summary["steps_not_converged"] = steps_not_converged;
     // A Strouhal number only for a lift that oscillates (amplitude above 1 % of the mean |c_D|
     // and 1e-6), not for round-off.
@@ -215,6 +222,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
         const StepReport sr = sim.advance(t_new, c.time_step);
         report = sr.flow;
         if (!report.converged) ++steps_not_converged;
+        max_chained_donors = std::max(max_chained_donors, sim.chained_donors());
         assembly_seconds = sr.motion_assembly_seconds;
         flow_seconds = sr.flow_seconds;
         total_assembly += assembly_seconds;
