@@ -37,5 +37,9 @@ blocks:
       wall: {type: wall}
 forces:
   patches: [wall]
-  reference: {velocity: 0.5 m/s, area: 44.8 mm^2}   # the planform area
+  reference:
+    velocity: 0.5 m/s
+    area: 44.8 mm^2                      # the planform area
+    drag_direction: [-0.9848, 0, -0.1736]  # along the stream
+    lift_direction: [0.1736, 0, -0.9848]   # normal to it, away from the windward (+z) face
 output: {every: 0}

@@ -2,7 +2,8 @@
 # Sec. 4.4.5, spec/cfd.md §8 case 7): chord 1 m, span 2 m, thickness 0.1 m, carved out of a
 # hexahedral block (generator `carved-box`, two cells across the plate) inside a Cartesian
 # background, pitching 20 deg at 0.5 Hz about the z axis. (The gmsh `plate-wing` tetrahedra with
-# a 0.04 m plate made SIMPLE diverge: their flat cells at the plate edges; see docs/theory/fvm.md.) The dissertation reports no flow values: a viscous fluid (rho = 1 kg/m^3, nu = 0.01 m^2/s,
+# a 0.04 m plate made SIMPLE diverge before the skewness limit and the non-orthogonal correctors
+# of docs/theory/fvm.md, "Wing blocks and tetrahedra"; the case keeps its hexahedra.) The dissertation reports no flow values: a viscous fluid (rho = 1 kg/m^3, nu = 0.01 m^2/s,
 # Re = 50 at the trailing edge) and a grid coarse enough for a 2-core machine are chosen.
 #   flapsim cfd cases/cfd/plate_wing_3d.yaml --out runs/plate3d
 name: plate_wing_3d

@@ -325,3 +325,20 @@ flapsim_cli_test(calibrate_fits_a_coupled_cfd_section 0 [[airqs|section.*hinge_m
   --check "${JSON_CHECK} @TMP@/cal/summary.json \"s['results']['objective'] < s['results']['objective_start'] and len(s['results']['channels']) == 3\""
   -- ${FLAPSIM} calibrate ${CALIB}/section_air_from_cfd.yaml @TMP@/section --out @TMP@/cal)
 flapsim_cli_test(help_lists_calibrate 0 [[^$]] --stdout [[^ +calibrate +]] -- ${FLAPSIM} --help)
+
+# --- 3D wing blocks from the wing tier's planform (issue 12, item 3) -----------------------------
+# The MAV I wing at 10 deg in a steady stream, on a coarser wing block (4 cells per mean chord):
+# SIMPLE converges on its prisms, hexahedra, pyramids and gmsh tetrahedra, with no chained donors.
+flapsim_cli_test(cfd_wing_block_from_the_wing_case_converges 0 [[converged in]]
+  --check "${JSON_CHECK} @TMP@/run/summary.json \"s['converged'] and s['mesh_quality']['chained_donors'] == 0 and s['forces']['wing/wall']['cl'] > 0.1 and s['forces']['wing/wall']['cd'] > 0.05\""
+  -- ${FLAPSIM} cfd ${CFD}/mav1_wing_steady_3d.yaml --out @TMP@/run --set blocks.wing.generate.cells_per_chord=4)
+set_tests_properties(cli.cfd_wing_block_from_the_wing_case_converges PROPERTIES LABELS "cli;cfd_validation" TIMEOUT 600)
+flapsim_cli_test(cfd_wing_block_margin_below_its_layers_is_named 1
+  [[blocks\.wing\.generate: wing_block: margin 0\.0005 m leaves no room for tetrahedra beyond the .* of prism layers]]
+  -- ${FLAPSIM} cfd ${CFD}/mav1_wing_steady_3d.yaml --out @TMP@/run --set blocks.wing.generate.margin=0.5mm)
+# An overlap thinner than the cells: receivers interpolate from receivers (the run that diverged).
+flapsim_cli_test(cfd_overlap_thinner_than_the_cells_warns_of_chained_donors 0
+  [[fringe cells interpolate from cells that are themselves fringe cells.*widen the child's transition_width]]
+  --check "${JSON_CHECK} @TMP@/run/summary.json \"s['mesh_quality']['chained_donors'] > 100\""
+  -- ${FLAPSIM} cfd ${CFD}/mav1_wing_steady_3d.yaml --out @TMP@/run --set blocks.wing.transition_width=0.4mm
+     --set solver.outer_iterations=1 --set blocks.wing.generate.cells_per_chord=4)
