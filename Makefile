@@ -46,6 +46,8 @@ demo: build
 	$(FLAPSIM) cfd cases/cfd/cavity_immersed_cylinder.yaml --set 'blocks.background.generate.cells=[60, 60]' \
 	  --out $(DEMO_DIR)/cavity-immersed-cylinder
 	$(FLAPSIM) plot $(DEMO_DIR)/cavity-immersed-cylinder
+	$(FLAPSIM) cfd cases/cfd/mav1_wing_steady_3d.yaml --out $(DEMO_DIR)/mav1-wing-steady-3d
+	$(FLAPSIM) plot $(DEMO_DIR)/mav1-wing-steady-3d
 	$(FLAPSIM) fsi cases/fsi/passive_section_air.yaml --out $(DEMO_DIR)/passive-section-air
 	$(FLAPSIM) plot $(DEMO_DIR)/passive-section-air
 	$(FLAPSIM) calibrate cases/calibrate/section_air_from_cfd.yaml $(DEMO_DIR)/passive-section-air \

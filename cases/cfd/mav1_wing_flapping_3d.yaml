@@ -1,7 +1,9 @@
 # The MAV I wing (cases/wing/mav1_passive_p4.yaml) flapping in air in 3D with the wing tier's
 # kinematics, prescribed: stroke phi = 60 deg sin(2 pi 100 Hz t) about the vertical axis through
-# the root, and a pitch theta = 45 deg sin(... + 90 deg) about the span, a quarter period ahead,
-# about the size of the passive pitch the QS tier gives this wing with P4 (Sec. 2.3.4). The wing
+# the root, and a pitch theta = -45 deg cos(2 pi 100 Hz t) about the span (phase -90 deg): the
+# leading edge leads in each half-stroke, as the passive pitch of this wing does, with about its
+# amplitude (the QS tier with P4, Sec. 2.3.4; the wing tier's convention, spec/dynamics.md §1.2,
+# with F0 = the case's axes: phi about x, then theta about the carried y). The wing
 # block comes from the wing case's planform (generate: {type: wing}); the background is wide
 # enough for the whole stroke. A feature case (the passive wing driven by the CFD moment is the
 # next step, issue 12): it shows the mesh and solver on a flapping wing at Re ~ 2000 (tip speed
@@ -43,7 +45,7 @@ blocks:
       stroke_axis: [1, 0, 0]      # vertical: the leading edge's direction at theta = 0
       hinge_axis: [0, 1, 0]       # the span (the pitch axis of the planform)
       flap: {type: sinusoid, amplitude: 60 deg, frequency: 100 Hz}
-      pitch: {type: sinusoid, amplitude: 45 deg, frequency: 100 Hz, phase: 90 deg}
+      pitch: {type: sinusoid, amplitude: 45 deg, frequency: 100 Hz, phase: -90 deg}
     boundaries:
       wall: {type: wall}
 forces:

@@ -545,7 +545,6 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
   const mesh::Mesh& m = mesh_;
   const FvGeometry& g = geometry_;
   Work& w = *work_;
-  const auto& disc = model_.discretisation;
   const auto& pvc = model_.coupling;
   const bool high_order = pvc.high_order_face_interpolation;
   const Index nc = m.n_cells();
