@@ -541,6 +541,46 @@ void FlowSolver::pressure_correction_gradient(const linear::Vector& pc_values) {
   correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
 }
 
+void FlowSolver::add_non_orthogonal_flux(Index pin, bool loose) {
+  // The part k = S - A d / (d . n) of each face that the p' matrix leaves out, explicit with the
+  // last correction's gradient: the corrected flux is F* - k (p'_N - p'_P) - e, so e enters
+  // continuity as a source (not in the pinned cell or the overset rows).
+  const mesh::Mesh& m = mesh_;
+  const FvGeometry& g = geometry_;
+  Work& w = *work_;
+  const Index ni = m.n_internal_faces();
+  for (Index f = 0; f < ni; ++f) {
+    if (skip_face(f)) continue;
+    const Index p = m.face_owner(f);
+    const Index n = m.face_neighbour(f);
+    const double lam = g.lambda[f];
+    const Vec3 d = m.cell_centroid(n) - m.cell_centroid(p);
+    const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
+    const double coef = (1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n];
+    w.nonorth_flux[f] = coef * kf.dot((1.0 - lam) * w.grad_pc[p] + lam * w.grad_pc[n]);
+  }
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    if (model_.boundaries[pi].type != BcType::pressure_outlet) continue;
+    const mesh::Patch& patch = m.patches()[pi];
+    for (Index f = patch.start; f < patch.start + patch.size; ++f) {
+      const Index p = m.face_owner(f);
+      const Vec3 d = m.face_centroid(f) - m.cell_centroid(p);
+      const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
+      w.nonorth_flux[f] = w.volume_over_a[p] * kf.dot(w.grad_pc[p]);
+    }
+  }
+  auto takes = [&](Index c) {
+    return c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c)));
+  };
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const double e = w.nonorth_flux[f];
+    if (e == 0.0) continue;
+    const Index p = m.face_owner(f);
+    if (takes(p)) w.pc_rhs[p] += e;
+    if (f < ni && takes(m.face_neighbour(f))) w.pc_rhs[m.face_neighbour(f)] -= e;
+  }
+}
+
 void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, IterationReport& report) {
   const mesh::Mesh& m = mesh_;
   const FvGeometry& g = geometry_;
@@ -754,37 +794,7 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
       // diverges unless the pressure is relaxed hard.
       pressure_correction_gradient(w.pc);
       w.pc_rhs = w.pc_rhs_base;
-      for (Index f = 0; f < ni; ++f) {
-        if (skip_face(f)) continue;
-        const Index p = m.face_owner(f);
-        const Index n = m.face_neighbour(f);
-        const double lam = g.lambda[f];
-        const Vec3 d = m.cell_centroid(n) - m.cell_centroid(p);
-        const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
-        const double coef = (1.0 - lam) * w.volume_over_a[p] + lam * w.volume_over_a[n];
-        w.nonorth_flux[f] = coef * kf.dot((1.0 - lam) * w.grad_pc[p] + lam * w.grad_pc[n]);
-      }
-      for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
-        if (model_.boundaries[pi].type != BcType::pressure_outlet) continue;
-        const mesh::Patch& patch = m.patches()[pi];
-        for (Index f = patch.start; f < patch.start + patch.size; ++f) {
-          const Index p = m.face_owner(f);
-          const Vec3 d = m.face_centroid(f) - m.cell_centroid(p);
-          const Vec3 kf = m.face_area_vector(f) - (g.area[f] / g.d_dot_n[f]) * d;
-          w.nonorth_flux[f] = w.volume_over_a[p] * kf.dot(w.grad_pc[p]);
-        }
-      }
-      // The corrected flux is F* - k (p'_N - p'_P) - e: e enters continuity as a source.
-      auto takes = [&](Index c) {
-        return c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c)));
-      };
-      for (Index f = 0; f < nf; ++f) {
-        const double e = w.nonorth_flux[f];
-        if (e == 0.0) continue;
-        const Index p = m.face_owner(f);
-        if (takes(p)) w.pc_rhs[p] += e;
-        if (f < ni && takes(m.face_neighbour(f))) w.pc_rhs[m.face_neighbour(f)] -= e;
-      }
+      add_non_orthogonal_flux(pin, loose);
     }
     const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
     report.pressure_iterations += pst.iterations;

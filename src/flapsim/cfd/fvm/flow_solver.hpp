@@ -167,6 +167,9 @@ class FlowSolver {
   double limit_non_orthogonal(double bracket, double difference) const;
   /// Gradient of the pressure correction into work_->grad_pc (its boundary values set first).
   void pressure_correction_gradient(const linear::Vector& pc);
+  /// One non-orthogonal corrector's explicit face fluxes (work_->nonorth_flux) and their sources
+  /// in the pressure correction's right-hand side.
+  void add_non_orthogonal_flux(Index pin, bool loose);
 
   const mesh::Mesh& mesh_;
   FlowModel model_;

@@ -68,10 +68,9 @@ std::vector<int> add_box(const Vec3& lo, const Vec3& hi, double size) {
   return surfaces;
 }
 
-}  // namespace
-
-mesh::ElementBlock wing_block(const aero::Planform& planform, const WingBlockParams& p,
-                              WingBlockInfo* info_out) {
+// The resolved sizes of the block (defaults filled in), checked against each other.
+WingBlockInfo resolve_sizes(const aero::Planform& planform, const WingBlockParams& p,
+                            std::vector<double>& heights) {
   require(std::isfinite(p.cells_per_chord) && p.cells_per_chord >= 2 && p.cells_per_chord <= 1000,
           "cells_per_chord must be in [2, 1000]");
   require(p.layers >= 1 && p.layers <= 100, "layers must be in [1, 100]");
@@ -87,14 +86,134 @@ mesh::ElementBlock wing_block(const aero::Planform& planform, const WingBlockPar
                          : 0.5 * info.surface_size / std::pow(p.growth, p.layers - 1);
   info.margin = p.margin > 0 ? p.margin : mean_chord;
   info.far_size = p.far_size > 0 ? p.far_size : 4 * info.surface_size;
-  const std::vector<double> heights = geometric_layer_heights(info.first_layer, p.growth, p.layers);
+  heights = geometric_layer_heights(info.first_layer, p.growth, p.layers);
   info.layer_thickness = heights.back();
   require(info.margin > info.layer_thickness + 2 * info.surface_size,
           fmt::format("margin {:.4g} m leaves no room for tetrahedra beyond the {:.4g} m of prism "
                       "layers: give a margin above {:.4g} m or thinner layers",
                       info.margin, info.layer_thickness,
                       info.layer_thickness + 2 * info.surface_size));
+  return info;
+}
 
+// The surface that bounds gmsh's tetrahedra: the top layer's triangles, and for each of its quads
+// (gmsh meshes tetrahedra from triangles only) a pyramid's four sides; apex q is point n + q.
+struct TopSurface {
+  std::vector<Vec3> points;
+  std::vector<std::array<Index, 3>> triangles;
+};
+TopSurface top_surface(const WingSurface& surface, const PrismLayers& layers) {
+  const Index n = layers.points_per_layer;
+  TopSurface top{{layers.points.end() - n, layers.points.end()}, surface.triangles};
+  for (const auto& q : surface.quads) {
+    Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();
+    double edge = 0;
+    for (int k = 0; k < 4; ++k) {
+      centre += 0.25 * top.points[q[k]];
+      normal += surface.normals[q[k]];
+      edge += 0.25 * (top.points[q[(k + 1) % 4]] - top.points[q[k]]).norm();
+    }
+    const auto apex = static_cast<Index>(top.points.size());
+    top.points.push_back(centre + 0.5 * edge * normal.normalized());
+    for (int k = 0; k < 4; ++k) top.triangles.push_back({q[k], q[(k + 1) % 4], apex});
+  }
+  return top;
+}
+
+void add_nodes(int dim, int tag, const Vec3* x, Index count, std::size_t first_tag) {
+  std::vector<std::size_t> tags(static_cast<std::size_t>(count));
+  std::vector<double> xyz;
+  xyz.reserve(3 * tags.size());
+  for (Index i = 0; i < count; ++i) {
+    tags[static_cast<std::size_t>(i)] = first_tag + static_cast<std::size_t>(i);
+    xyz.insert(xyz.end(), {x[i].x(), x[i].y(), x[i].z()});
+  }
+  gmsh::model::mesh::addNodes(dim, tag, tags, xyz);
+}
+
+// gmsh's tetrahedra between the top surface (a discrete surface, node tags 1..) and the box;
+// returns the box's six surfaces. Inside a session.
+std::vector<int> mesh_tetrahedra(const TopSurface& top, const WingBlockInfo& info) {
+  namespace geo = gmsh::model::geo;
+  gmsh::model::addDiscreteEntity(2, kTopSurface);
+  add_nodes(2, kTopSurface, top.points.data(), static_cast<Index>(top.points.size()), 1);
+  std::vector<std::size_t> nodes;
+  for (const auto& t : top.triangles)
+    for (Index k : t) nodes.push_back(1 + static_cast<std::size_t>(k));
+  gmsh::model::mesh::addElementsByType(kTopSurface, 2, {}, nodes);  // 3-node triangles
+  const std::vector<int> box = add_box(info.box_lo, info.box_hi, info.far_size);
+  const int outer_loop = geo::addSurfaceLoop(box, kBox);
+  const int inner_loop = geo::addSurfaceLoop({kTopSurface}, kBox + 1);
+  geo::addVolume({outer_loop, inner_loop}, kBox);
+  geo::synchronize();
+  gmsh::option::setNumber("Mesh.MeshSizeMax", info.far_size);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
+  gmsh::model::mesh::generate(3);
+  return box;
+}
+
+// gmsh renumbers nodes while meshing: the top surface's tags found again by their (unchanged)
+// coordinates; also returns the largest tag in use. Inside a session.
+std::vector<std::size_t> retag_top_surface(const io::GmshSession& session, const TopSurface& top,
+                                           std::size_t& max_tag) {
+  std::map<std::array<double, 3>, Index> index;
+  for (std::size_t i = 0; i < top.points.size(); ++i)
+    index[{top.points[i].x(), top.points[i].y(), top.points[i].z()}] = static_cast<Index>(i);
+  std::vector<std::size_t> tags;
+  std::vector<double> xyz, param;
+  gmsh::model::mesh::getNodes(tags, xyz, param, -1, -1, false, false);
+  std::vector<std::size_t> top_tag(top.points.size(), 0);
+  max_tag = 0;
+  for (std::size_t k = 0; k < tags.size(); ++k) {
+    max_tag = std::max(max_tag, tags[k]);
+    const auto it = index.find({xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]});
+    if (it != index.end()) top_tag[static_cast<std::size_t>(it->second)] = tags[k];
+  }
+  if (std::count(top_tag.begin(), top_tag.end(), std::size_t{0}) > 0)
+    session.fail("a node of the top prism layer is missing after meshing");
+  return top_tag;
+}
+
+// The wall, the layers below the top and their cells (prisms, hexahedra, the pyramids), added
+// after meshing so that gmsh leaves them alone. Inside a session.
+void add_layers(const WingSurface& surface, const PrismLayers& layers,
+                const std::vector<std::size_t>& top_tag, std::size_t max_tag) {
+  const Index n = layers.points_per_layer;
+  const int top = layers.layers;
+  auto tag_of = [&](int l, Index k) {  // node k of layer l
+    return l == top ? top_tag[static_cast<std::size_t>(k)]
+                    : max_tag + 1 + static_cast<std::size_t>(l) * n + static_cast<std::size_t>(k);
+  };
+  gmsh::model::addDiscreteEntity(2, kWallSurface);
+  add_nodes(2, kWallSurface, layers.points.data(), n, tag_of(0, 0));
+  gmsh::model::addDiscreteEntity(3, kPrismVolume);
+  for (int l = 1; l < top; ++l)
+    add_nodes(3, kPrismVolume, layers.points.data() + static_cast<std::size_t>(l) * n, n, tag_of(l, 0));
+  auto elements = [&](int entity, int type, const auto& cells) {
+    std::vector<std::size_t> nodes;
+    for (const auto& cell : cells)
+      for (Index k : cell) nodes.push_back(tag_of(static_cast<int>(k / n), k % n));
+    gmsh::model::mesh::addElementsByType(entity, type, {}, nodes);
+  };
+  elements(kWallSurface, 2, surface.triangles);  // 3-node triangles, 4-node quads
+  elements(kWallSurface, 3, surface.quads);
+  elements(kPrismVolume, 6, layers.prisms);      // 6-node prisms, 8-node hexahedra
+  elements(kPrismVolume, 5, layers.hexahedra);
+  std::vector<std::size_t> pyramid_nodes;        // 5-node pyramids
+  for (std::size_t q = 0; q < surface.quads.size(); ++q) {
+    for (Index k : surface.quads[q]) pyramid_nodes.push_back(top_tag[static_cast<std::size_t>(k)]);
+    pyramid_nodes.push_back(top_tag[static_cast<std::size_t>(n) + q]);
+  }
+  gmsh::model::mesh::addElementsByType(kPrismVolume, 7, {}, pyramid_nodes);
+}
+
+}  // namespace
+
+mesh::ElementBlock wing_block(const aero::Planform& planform, const WingBlockParams& p,
+                              WingBlockInfo* info_out) {
+  std::vector<double> heights;
+  WingBlockInfo info = resolve_sizes(planform, p, heights);
   WingSurfaceParams sp;
   sp.thickness = p.thickness;
   sp.size = info.surface_size;
@@ -109,27 +228,7 @@ mesh::ElementBlock wing_block(const aero::Planform& planform, const WingBlockPar
   info.outline_length = surface.outline_length;
   const PrismLayers layers = extrude_prism_layers(surface.points, surface.normals,
                                                   surface.triangles, surface.quads, heights);
-  const Index n = layers.points_per_layer;
-  const int top = layers.layers;
-
-  // gmsh meshes tetrahedra from triangles only: each quad of the top layer gets a pyramid, whose
-  // sides join the top layer's triangles in the surface that bounds the tetrahedra.
-  std::vector<Vec3> top_points(layers.points.end() - n, layers.points.end());
-  std::vector<std::array<Index, 3>> top_triangles = surface.triangles;
-  for (const auto& q : surface.quads) {
-    Vec3 centre = Vec3::Zero(), normal = Vec3::Zero();
-    double edge = 0;
-    for (int k = 0; k < 4; ++k) {
-      centre += 0.25 * top_points[q[k]];
-      normal += surface.normals[q[k]];
-      edge += 0.25 * (top_points[q[(k + 1) % 4]] - top_points[q[k]]).norm();
-    }
-    const auto apex = static_cast<Index>(top_points.size());
-    top_points.push_back(centre + 0.5 * edge * normal.normalized());
-    for (int k = 0; k < 4; ++k) top_triangles.push_back({q[k], q[(k + 1) % 4], apex});
-  }
-  const auto n_top = static_cast<Index>(top_points.size());
-
+  const TopSurface top = top_surface(surface, layers);
   Vec3 lo = surface.points[0], hi = lo;
   for (const Vec3& x : surface.points) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   info.box_lo = lo - Vec3::Constant(info.margin);
@@ -137,81 +236,11 @@ mesh::ElementBlock wing_block(const aero::Planform& planform, const WingBlockPar
 
   io::GmshSession session("generating the wing block");
   session.call([&] {
-    namespace geo = gmsh::model::geo;
     gmsh::model::add("wing_block");
-    auto add_nodes = [&](int dim, int tag, const Vec3* x, Index count, std::size_t first_tag) {
-      std::vector<std::size_t> tags(static_cast<std::size_t>(count));
-      std::vector<double> xyz;
-      xyz.reserve(3 * tags.size());
-      for (Index i = 0; i < count; ++i) {
-        tags[static_cast<std::size_t>(i)] = first_tag + static_cast<std::size_t>(i);
-        xyz.insert(xyz.end(), {x[i].x(), x[i].y(), x[i].z()});
-      }
-      gmsh::model::mesh::addNodes(dim, tag, tags, xyz);
-    };
-    // The top layer and the pyramids' apexes bound gmsh's tetrahedra: node tags 1..n_top.
-    gmsh::model::addDiscreteEntity(2, kTopSurface);
-    add_nodes(2, kTopSurface, top_points.data(), n_top, 1);
-    {
-      std::vector<std::size_t> nodes;
-      for (const auto& t : top_triangles)
-        for (Index k : t) nodes.push_back(1 + static_cast<std::size_t>(k));
-      gmsh::model::mesh::addElementsByType(kTopSurface, 2, {}, nodes);  // 3-node triangles
-    }
-    const std::vector<int> box = add_box(info.box_lo, info.box_hi, info.far_size);
-    const int outer_loop = geo::addSurfaceLoop(box, kBox);
-    const int inner_loop = geo::addSurfaceLoop({kTopSurface}, kBox + 1);
-    geo::addVolume({outer_loop, inner_loop}, kBox);
-    geo::synchronize();
-    gmsh::option::setNumber("Mesh.MeshSizeMax", info.far_size);
-    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
-    gmsh::model::mesh::generate(3);
-
-    // gmsh renumbers nodes while meshing: find the top surface's tags again by their (unchanged)
-    // coordinates, then add the layers below, after meshing so that gmsh leaves them alone.
-    std::vector<std::size_t> top_tag(static_cast<std::size_t>(n_top), 0);
+    const std::vector<int> box = mesh_tetrahedra(top, info);
     std::size_t max_tag = 0;
-    {
-      std::map<std::array<double, 3>, Index> index;
-      for (Index i = 0; i < n_top; ++i) index[{top_points[i].x(), top_points[i].y(), top_points[i].z()}] = i;
-      std::vector<std::size_t> tags;
-      std::vector<double> xyz, param;
-      gmsh::model::mesh::getNodes(tags, xyz, param, -1, -1, false, false);
-      for (std::size_t k = 0; k < tags.size(); ++k) {
-        max_tag = std::max(max_tag, tags[k]);
-        const auto it = index.find({xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]});
-        if (it != index.end()) top_tag[static_cast<std::size_t>(it->second)] = tags[k];
-      }
-      if (std::count(top_tag.begin(), top_tag.end(), std::size_t{0}) > 0)
-        session.fail("a node of the top prism layer is missing after meshing");
-    }
-    auto tag_of = [&](int l, Index k) {  // node k of layer l
-      return l == top ? top_tag[static_cast<std::size_t>(k)]
-                      : max_tag + 1 + static_cast<std::size_t>(l) * n + static_cast<std::size_t>(k);
-    };
-    gmsh::model::addDiscreteEntity(2, kWallSurface);
-    add_nodes(2, kWallSurface, layers.points.data(), n, tag_of(0, 0));
-    gmsh::model::addDiscreteEntity(3, kPrismVolume);
-    for (int l = 1; l < top; ++l)
-      add_nodes(3, kPrismVolume, layers.points.data() + static_cast<std::size_t>(l) * n, n, tag_of(l, 0));
-    auto elements = [&](int entity, int type, const auto& cells) {
-      std::vector<std::size_t> nodes;
-      for (const auto& cell : cells)
-        for (Index k : cell) nodes.push_back(tag_of(static_cast<int>(k / n), k % n));
-      gmsh::model::mesh::addElementsByType(entity, type, {}, nodes);
-    };
-    elements(kWallSurface, 2, surface.triangles);  // 3-node triangles, 4-node quads
-    elements(kWallSurface, 3, surface.quads);
-    elements(kPrismVolume, 6, layers.prisms);      // 6-node prisms, 8-node hexahedra
-    elements(kPrismVolume, 5, layers.hexahedra);
-    std::vector<std::size_t> pyramid_nodes;        // 5-node pyramids
-    for (std::size_t q = 0; q < surface.quads.size(); ++q) {
-      for (Index k : surface.quads[q]) pyramid_nodes.push_back(top_tag[static_cast<std::size_t>(k)]);
-      pyramid_nodes.push_back(top_tag[static_cast<std::size_t>(n) + q]);
-    }
-    gmsh::model::mesh::addElementsByType(kPrismVolume, 7, {}, pyramid_nodes);
-
+    const std::vector<std::size_t> top_tag = retag_top_surface(session, top, max_tag);
+    add_layers(surface, layers, top_tag, max_tag);
     gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {kWallSurface}), "wall");
     if (p.side_patches) {
       const char* names[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};

@@ -139,6 +139,106 @@ std::vector<std::array<Index, 3>> triangulate(std::vector<Vec2>& points, double 
   return triangles;
 }
 
+// An outline vertex with one of its normals: one (the bisector) where the outline turns little
+// or inwards, a fan (the spherical wedge of P + B_a) where it turns by more than one edge segment.
+struct OutlineCopy {
+  std::size_t vertex;
+  Vec2 normal;
+};
+
+std::vector<OutlineCopy> outline_normals(const std::vector<Vec2>& outline, int edge_segments,
+                                         double& concave_radius) {
+  const std::size_t m = outline.size();
+  const double fan_step = pi / edge_segments;
+  std::vector<OutlineCopy> copies;
+  concave_radius = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2 e_in = outline[i] - outline[(i + m - 1) % m], e_out = outline[(i + 1) % m] - outline[i];
+    const Vec2 n_in = outward(e_in), n_out = outward(e_out);
+    const double theta = turn(e_in, e_out);
+    if (theta < 0) concave_radius = std::min(concave_radius, 0.5 * (e_in.norm() + e_out.norm()) / -theta);
+    if (theta <= fan_step) {
+      copies.push_back({i, (n_in + n_out).normalized()});
+      continue;
+    }
+    const int fan = static_cast<int>(std::ceil(theta / fan_step));
+    const double phi_in = std::atan2(n_in.y(), n_in.x());
+    for (int j = 0; j <= fan; ++j) {
+      const double phi = phi_in + theta * j / fan;
+      copies.push_back({i, Vec2(std::cos(phi), std::sin(phi))});
+    }
+  }
+  return copies;
+}
+
+// The flat faces z = +a then z = -a over gmsh's triangulation of the outline polygon (outline
+// vertices first: face node v and v + returned count are vertex v's top and bottom nodes).
+Index add_flat_faces(WingSurface& w, const std::vector<Vec2>& outline, double size, double a) {
+  std::vector<Vec2> face = outline;  // outline vertices first, then gmsh's interior points
+  const std::vector<std::array<Index, 3>> face_triangles = triangulate(face, size);
+  const auto n_face = static_cast<Index>(face.size());
+  for (int side = 0; side < 2; ++side)
+    for (const Vec2& x : face) {
+      w.points.emplace_back(x.x(), x.y(), side == 0 ? a : -a);
+      w.normals.emplace_back(0.0, 0.0, side == 0 ? 1.0 : -1.0);
+    }
+  for (const auto& t : face_triangles) {
+    w.triangles.push_back(t);
+    w.triangles.push_back({t[0] + n_face, t[1] + n_face, t[2] + n_face});
+  }
+  return n_face;
+}
+
+// The half-round edge of radius a: for each outline copy, K - 1 arc nodes between its top and
+// bottom face nodes; quads between consecutive copies, triangles where a fan meets its pole.
+void add_rounded_edge(WingSurface& w, const std::vector<Vec2>& outline,
+                      const std::vector<OutlineCopy>& copies, Index n_face, int K, double a) {
+  const std::size_t nc = copies.size();
+  std::vector<Index> arc_start(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    arc_start[c] = static_cast<Index>(w.points.size());
+    const Vec2 x = outline[copies[c].vertex], nrm = copies[c].normal;
+    for (int k = 1; k < K; ++k) {
+      const double psi = 0.5 * pi - pi * k / K;
+      const Vec3 normal(std::cos(psi) * nrm.x(), std::cos(psi) * nrm.y(), std::sin(psi));
+      w.points.push_back(Vec3(x.x(), x.y(), 0.0) + a * normal);
+      w.normals.push_back(normal);
+    }
+  }
+  auto node = [&](std::size_t c, int k) -> Index {  // arc node k: 0 top face vertex, K bottom
+    const auto v = static_cast<Index>(copies[c].vertex);
+    if (k == 0) return v;
+    if (k == K) return v + n_face;
+    return arc_start[c] + k - 1;
+  };
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::size_t d = (c + 1) % nc;
+    for (int k = 0; k < K; ++k) {
+      const Index A = node(c, k), B = node(d, k), C = node(d, k + 1), D = node(c, k + 1);
+      if (A == B)
+        w.triangles.push_back({A, C, D});
+      else if (C == D)
+        w.triangles.push_back({A, B, C});
+      else
+        w.quads.push_back({A, B, C, D});
+    }
+  }
+}
+
+// Every face counter-clockwise seen from outside (gmsh's face triangles come either way).
+void orient_outwards(WingSurface& w) {
+  for (auto& t : w.triangles) {
+    const Vec3 &x0 = w.points[t[0]], &x1 = w.points[t[1]], &x2 = w.points[t[2]];
+    const Vec3 nsum = w.normals[t[0]] + w.normals[t[1]] + w.normals[t[2]];
+    if ((x1 - x0).cross(x2 - x0).dot(nsum) < 0) std::swap(t[1], t[2]);
+  }
+  for (auto& q : w.quads) {
+    const Vec3 area = (w.points[q[2]] - w.points[q[0]]).cross(w.points[q[3]] - w.points[q[1]]);
+    const Vec3 nsum = w.normals[q[0]] + w.normals[q[1]] + w.normals[q[2]] + w.normals[q[3]];
+    if (area.dot(nsum) < 0) std::swap(q[1], q[3]);
+  }
+}
+
 }  // namespace
 
 double rounded_wing_area(double s, double l, double a) { return 2 * s + pi * l * a + 4 * pi * a * a; }
@@ -160,95 +260,16 @@ WingSurface wing_surface(const aero::Planform& planform, const WingSurfaceParams
   require(m >= 3, "the planform outline has fewer than 3 vertices");
 
   WingSurface w;
-  w.concave_radius = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < m; ++i) {
     const Vec2 &x0 = outline[i], &x1 = outline[(i + 1) % m];
     w.planform_area += 0.5 * cross2(x0, x1);
     w.outline_length += (x1 - x0).norm();
   }
   require(w.planform_area > 0, "the planform has no area");
-
-  // Outline normals: the bisector where the outline turns little or inwards, a fan of normals
-  // (the spherical wedge of P + B_a) where it turns by more than one edge segment.
-  struct Copy {
-    std::size_t vertex;
-    Vec2 normal;
-  };
-  std::vector<Copy> copies;
-  const double fan_step = pi / K;
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec2 e_in = outline[i] - outline[(i + m - 1) % m], e_out = outline[(i + 1) % m] - outline[i];
-    const Vec2 n_in = outward(e_in), n_out = outward(e_out);
-    const double theta = turn(e_in, e_out);
-    if (theta < 0)
-      w.concave_radius = std::min(w.concave_radius, 0.5 * (e_in.norm() + e_out.norm()) / -theta);
-    if (theta <= fan_step) {
-      copies.push_back({i, (n_in + n_out).normalized()});
-      continue;
-    }
-    const int fan = static_cast<int>(std::ceil(theta / fan_step));
-    const double phi_in = std::atan2(n_in.y(), n_in.x());
-    for (int j = 0; j <= fan; ++j) {
-      const double phi = phi_in + theta * j / fan;
-      copies.push_back({i, Vec2(std::cos(phi), std::sin(phi))});
-    }
-  }
-
-  std::vector<Vec2> face = outline;  // outline vertices first, then gmsh's interior points
-  const std::vector<std::array<Index, 3>> face_triangles = triangulate(face, p.size);
-  const Index n_face = static_cast<Index>(face.size());
-  for (int side = 0; side < 2; ++side)  // top (z = +a) then bottom
-    for (const Vec2& x : face) {
-      const double z = side == 0 ? a : -a;
-      w.points.emplace_back(x.x(), x.y(), z);
-      w.normals.emplace_back(0.0, 0.0, side == 0 ? 1.0 : -1.0);
-    }
-  for (const auto& t : face_triangles) {
-    w.triangles.push_back(t);
-    w.triangles.push_back({t[0] + n_face, t[1] + n_face, t[2] + n_face});
-  }
-  // Edge nodes: copy c, arc node k (0 = top face vertex, K = bottom face vertex).
-  const std::size_t nc = copies.size();
-  std::vector<Index> arc_start(nc);
-  for (std::size_t c = 0; c < nc; ++c) {
-    arc_start[c] = static_cast<Index>(w.points.size());
-    const Vec2 x = outline[copies[c].vertex], nrm = copies[c].normal;
-    for (int k = 1; k < K; ++k) {
-      const double psi = 0.5 * pi - pi * k / K;
-      const Vec3 normal(std::cos(psi) * nrm.x(), std::cos(psi) * nrm.y(), std::sin(psi));
-      w.points.push_back(Vec3(x.x(), x.y(), 0.0) + a * normal);
-      w.normals.push_back(normal);
-    }
-  }
-  auto node = [&](std::size_t c, int k) -> Index {
-    const auto v = static_cast<Index>(copies[c].vertex);
-    if (k == 0) return v;
-    if (k == K) return v + n_face;
-    return arc_start[c] + k - 1;
-  };
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::size_t d = (c + 1) % nc;
-    for (int k = 0; k < K; ++k) {
-      const Index A = node(c, k), B = node(d, k), C = node(d, k + 1), D = node(c, k + 1);
-      if (A == B)
-        w.triangles.push_back({A, C, D});
-      else if (C == D)
-        w.triangles.push_back({A, B, C});
-      else
-        w.quads.push_back({A, B, C, D});
-    }
-  }
-  // Orient every face outwards (gmsh's face triangles come either way).
-  for (auto& t : w.triangles) {
-    const Vec3 &x0 = w.points[t[0]], &x1 = w.points[t[1]], &x2 = w.points[t[2]];
-    const Vec3 nsum = w.normals[t[0]] + w.normals[t[1]] + w.normals[t[2]];
-    if ((x1 - x0).cross(x2 - x0).dot(nsum) < 0) std::swap(t[1], t[2]);
-  }
-  for (auto& q : w.quads) {
-    const Vec3 area = (w.points[q[2]] - w.points[q[0]]).cross(w.points[q[3]] - w.points[q[1]]);
-    const Vec3 nsum = w.normals[q[0]] + w.normals[q[1]] + w.normals[q[2]] + w.normals[q[3]];
-    if (area.dot(nsum) < 0) std::swap(q[1], q[3]);
-  }
+  const std::vector<OutlineCopy> copies = outline_normals(outline, K, w.concave_radius);
+  const Index n_face = add_flat_faces(w, outline, p.size, a);
+  add_rounded_edge(w, outline, copies, n_face, K, a);
+  orient_outwards(w);
   return w;
 }
 
