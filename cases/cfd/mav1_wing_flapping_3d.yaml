@@ -1,13 +1,13 @@
-# The MAV I wing (cases/wing/mav1_passive_p4.yaml) flapping in air in 3D with the wing tier's
-# kinematics, prescribed: stroke phi = 60 deg sin(2 pi 100 Hz t) about the vertical axis through
-# the root, and a pitch theta = -45 deg cos(2 pi 100 Hz t) about the span (phase -90 deg): the
-# leading edge leads in each half-stroke, as the passive pitch of this wing does, with about its
-# amplitude (the QS tier with P4, Sec. 2.3.4; the wing tier's convention, spec/dynamics.md §1.2,
-# with F0 = the case's axes: phi about x, then theta about the carried y). The wing
-# block comes from the wing case's planform (generate: {type: wing}); the background is wide
-# enough for the whole stroke. A feature case (the passive wing driven by the CFD moment is the
-# next step, issue 12): it shows the mesh and solver on a flapping wing at Re ~ 2000 (tip speed
-# about 10 m/s on the 2.93 mm mean chord).
+# The MAV I wing (cases/wing/mav1_passive_p4.yaml) flapping in air in 3D with prescribed
+# kinematics: the active study of Sec. 2.3.3 with dtheta = 0.5 pi (spec/cases.md R3;
+# cases/wing/active_half_pi.yaml is its QS side): stroke phi = 60 deg sin(2 pi 100 Hz t) about the
+# vertical axis through the root, pitch theta = -0.995 rad cos(2 pi 100 Hz t) about the span (the
+# leading edge leads in each half-stroke; the wing tier's convention, spec/dynamics.md §1.2, with
+# F0 the case's axes: phi about x, then theta about the carried y). The dissertation's CFD of
+# this motion plots a lift of 0-2 mN. The wing block comes from the wing case's planform
+# (generate: {type: wing}); the background is wide enough for the whole stroke. Re ~ 2000 (tip
+# speed about 10 m/s on the 2.93 mm mean chord). The passive wing driven by the CFD moment is the
+# next step (issue 12).
 # Frames: the case's axes are the wing axes at phi = theta = 0 (x toward the leading edge,
 # which points up: the stroke axis; y along the span; z the stroke direction at mid-stroke).
 #   flapsim cfd cases/cfd/mav1_wing_flapping_3d.yaml --out runs/mav1_wing_flapping
@@ -45,7 +45,7 @@ blocks:
       stroke_axis: [1, 0, 0]      # vertical: the leading edge's direction at theta = 0
       hinge_axis: [0, 1, 0]       # the span (the pitch axis of the planform)
       flap: {type: sinusoid, amplitude: 60 deg, frequency: 100 Hz}
-      pitch: {type: sinusoid, amplitude: 45 deg, frequency: 100 Hz, phase: -90 deg}
+      pitch: {type: sinusoid, amplitude: 0.995 rad, frequency: 100 Hz, phase: -90 deg}
     boundaries:
       wall: {type: wall}
 forces:
