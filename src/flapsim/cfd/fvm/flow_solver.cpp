@@ -467,7 +467,8 @@ void FlowSolver::update_boundary_values(FlowState& s, double t, bool pressure_on
       if (bc.type == BcType::pressure_outlet) {
         s.boundary_pressure[b] = bc.pressure;
       } else {
-        // Zero normal gradient, extrapolated along the tangential offset with the last gradient.
+        // Linear extrapolation from the cell with the last gradient, p_P + grad p_P . (x_f - x_P)
+        // (docs/theory/fvm.md; the normal part too, not only the tangential offset).
         s.boundary_pressure[b] =
             s.pressure[p] + grad_p[p].dot(xf - m.cell_centroid(p));
       }
