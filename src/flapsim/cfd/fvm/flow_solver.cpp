@@ -23,7 +23,6 @@ bool needs_non_orthogonal_corrector(const mesh::Mesh& m) {
   return false;
 }
 
-
 // Coefficients of the time derivative (c0 phi^n + c1 phi^{n-1} + c2 phi^{n-2}) / dt.
 struct TimeCoefficients {
   double c0 = 0.0, c1 = 0.0, c2 = 0.0;
@@ -782,10 +781,13 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     w.pc_rhs[pin] = 0.0;
   }
   w.pc.setZero();
-  std::fill(w.nonorth_flux.begin(), w.nonorth_flux.end(), 0.0);
   const int nonorth = pvc.non_orthogonal_correctors >= 0 ? pvc.non_orthogonal_correctors
                      : auto_non_orthogonal_correctors_;
-  if (nonorth > 0) w.pc_rhs_base = w.pc_rhs;
+  // Without correctors nonorth_flux stays zero from construction (the count is fixed per solver).
+  if (nonorth > 0) {
+    std::fill(w.nonorth_flux.begin(), w.nonorth_flux.end(), 0.0);
+    w.pc_rhs_base = w.pc_rhs;
+  }
   for (int corrector = 0; corrector <= nonorth; ++corrector) {
     if (corrector > 0) {
       // Non-orthogonal correctors: the part k = S - A d / (d . n) of each face that the matrix

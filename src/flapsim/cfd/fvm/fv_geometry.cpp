@@ -27,6 +27,7 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
   g.t_owner.resize(nf);
   g.t_neighbour.assign(nf, Vec3::Zero());
   std::vector<Mat3> lsq(static_cast<std::size_t>(nc), Mat3::Zero());
+  double worst_cos = 1.0;
   for (Index f = 0; f < nf; ++f) {
     const Vec3& s = m.face_area_vector(f);
     const double a = s.norm();
@@ -44,7 +45,7 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
     g.normal[f] = n;
     g.area[f] = a;
     g.d_dot_n[f] = dn;
-    g.worst_non_orthogonality = std::max(g.worst_non_orthogonality, std::acos(std::min(1.0, dn / d.norm())));
+    worst_cos = std::min(worst_cos, dn / d.norm());  // one acos at the end, not one per face
     const Vec3 r1 = xe - xp;
     g.t_owner[f] = r1 - r1.dot(n) * n;
     const double w = 1.0 / d.squaredNorm();
@@ -60,6 +61,7 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
       g.lambda[f] = 1.0;
     }
   }
+  g.worst_non_orthogonality = std::acos(std::clamp(worst_cos, -1.0, 1.0));
   if (std::isfinite(skewness_limit)) {
     // Gain of each cell's lagged-gradient iteration, then the scale its faces need.
     std::vector<double> gain(static_cast<std::size_t>(nc), 0.0);
