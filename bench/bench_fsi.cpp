@@ -14,7 +14,7 @@
 #include <string>
 
 #include "flapsim/fsi/fsi_case.hpp"
-#include "flapsim/fsi/section_coupling.hpp"
+#include "flapsim/fsi/pitch_coupling.hpp"
 
 using namespace flapsim;
 using namespace flapsim::fsi;
@@ -27,7 +27,8 @@ void CoupledSection(benchmark::State& state, const std::string& file, std::map<s
   const FsiCase c = load_fsi_case(kCases + file, o);
   const cfd::BlockPose pose{0, section_pose(c.section, c.flow.start_time, c.initial.theta)};
   cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&pose, 1));
-  SectionCoupling coupling(c.section, c.coupling, sim, 0, c.wing_parts, c.initial);
+  const SectionBody body(c.section);
+  PitchCoupling coupling(body, c.coupling, sim, 0, c.wing_parts, c.initial);
   for (int k = 0; k < 20; ++k) coupling.step(c.time_step);
   double flow = 0.0, own = 0.0;
   long flow_steps = 0, steps = 0;

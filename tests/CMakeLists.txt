@@ -47,8 +47,15 @@ flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
 flapsim_cfd_test_module(cfd_fvm cfd/fvm/test_flow_solver.cpp cfd/fvm/test_overset_flow.cpp cfd/fvm/test_immersed_boundary.cpp
   cfd/fvm/test_flow_cases.cpp cfd/fvm/test_flow_simulation.cpp cfd/fvm/test_mesh_robustness.cpp)
 # Fluid-structure coupling (issue 12): the pitching section driven by the flow.
-flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_section_coupling.cpp fsi/test_section_qs.cpp)
+flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_pitching_wing.cpp fsi/test_section_coupling.cpp
+                        fsi/test_section_qs.cpp)
 target_link_libraries(flapsim_fsi_tests PRIVATE flapsim_fsi)
+# The 3D wing driven by the flow: minutes of 3D flow, with the long validation runs.
+add_executable(flapsim_fsi_wing_tests fsi/test_wing_coupling.cpp)
+target_link_libraries(flapsim_fsi_wing_tests PRIVATE flapsim_fsi flapsim_warnings GTest::gtest_main)
+target_compile_definitions(flapsim_fsi_wing_tests PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(flapsim_fsi_wing_tests TEST_PREFIX "fsi_wing." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "cfd_validation;validation" TIMEOUT 900)
 # QS calibration (issue 12): fits that recover known coefficients, refuse what cannot be fitted.
 flapsim_cfd_test_module(calibrate calibrate/test_qs_fit.cpp calibrate/test_calibration_case.cpp)
 target_link_libraries(flapsim_calibrate_tests PRIVATE flapsim_calibrate)

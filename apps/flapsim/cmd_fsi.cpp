@@ -1,5 +1,5 @@
-// `flapsim fsi CASE.yaml`: a 2D wing section whose pitch is driven by the flow's hinge moment
-// (staggered or strongly coupled; issue 12). Progress on stderr; results in the run directory.
+// `flapsim fsi CASE.yaml`: a 2D wing section or the wing tier's 3D wing whose pitch is driven by
+// the flow's hinge moment (staggered or strongly coupled; issue 12). Progress on stderr; results in the run directory.
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -22,8 +22,8 @@ struct FsiArgs {
 
 void register_fsi(CLI::App& app) {
   auto args = std::make_shared<FsiArgs>();
-  auto* cmd = app.add_subcommand("fsi", "A wing section pitching passively in the flow solver (coupled FSI)");
-  cmd->add_option("CASE", args->case_file, "Coupled section case file (YAML)")->required();
+  auto* cmd = app.add_subcommand("fsi", "A wing section or 3D wing pitching passively in the flow solver (coupled FSI)");
+  cmd->add_option("CASE", args->case_file, "Coupled case file (YAML)")->required();
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");
   cmd->callback([args] {
     const fsi::FsiCase c = fsi::load_fsi_case(args->case_file, args->common.overrides());
@@ -32,8 +32,8 @@ void register_fsi(CLI::App& app) {
     if (!quiet) {
       long cells = 0;
       for (const auto& b : c.flow.blocks) cells += b.mesh.n_cells();
-      spdlog::info("{}: section in block '{}', {} cells, {} coupling, {:.4g} s in steps of {:.4g} s", c.name,
-                   c.wing_block, cells, c.coupling.scheme == fsi::CouplingScheme::strong ? "strong" : "staggered",
+      spdlog::info("{}: {} in block '{}', {} cells, {} coupling, {:.4g} s in steps of {:.4g} s", c.name,
+                   c.wing ? "3D wing" : "section", c.wing_block, cells, c.coupling.scheme == fsi::CouplingScheme::strong ? "strong" : "staggered",
                    c.end_time - c.flow.start_time, c.time_step);
     }
     const auto s = fsi::io::run_fsi_case(c, dir, [quiet](const std::string& line) {
@@ -45,6 +45,14 @@ void register_fsi(CLI::App& app) {
         spdlog::info("over {} cycles: mean lift {:.5g} N/m, mean drag {:.5g} N/m, pitch amplitude {:.4g} deg",
                      r["averaged_cycles"].get<double>(), r["mean_lift[N/m]"].get<double>(),
                      r["mean_drag[N/m]"].get<double>(), r["pitch_amplitude[rad]"].get<double>() * 57.29577951308232);
+      if (r.contains("mean_lift[N]")) {
+        spdlog::info("over {} cycles: mean lift {:.5g} mN ({:.4g} mg), pitch amplitude {:.4g} deg",
+                     r["averaged_cycles"].get<double>(), 1e3 * r["mean_lift[N]"].get<double>(),
+                     r["mean_lift[mg]"].get<double>(), r["pitch_amplitude[rad]"].get<double>() * 57.29577951308232);
+        if (r.contains("qs_mean_lift[mg]"))
+          spdlog::info("the QS loads along the same motion: mean lift {:.4g} mg ({:+.3g} %)",
+                       r["qs_mean_lift[mg]"].get<double>(), r["qs_minus_cfd_mean_lift[%]"].get<double>());
+      }
       if (r.contains("pitch_frequency[Hz]"))
         spdlog::info("pitch oscillation frequency {:.5g} Hz", r["pitch_frequency[Hz]"].get<double>());
       if (r["steps_not_converged"].get<long>() > 0)

@@ -39,7 +39,7 @@ TEST(PitchingSection, PitchEquationIsLagrangesEquationOfTheSectionsKineticEnergy
   const SectionModel m = plunging_section();
   const double moment = 2.0e-5;
   for (double t : {0.0013, 0.0042, 0.0077}) {
-    const SectionState y{0.6, -150.0};
+    const PitchState y{0.6, -150.0};
     const double thdd = pitch_acceleration(m, t, y, moment);
     // d/dt dT/dθ̇ - dT/dθ along the trajectory θ(t) = θ + θ̇ τ + θ̈ τ²/2, central differences
     // (T is quadratic in θ̇: a unit step differentiates it exactly).
@@ -61,7 +61,7 @@ TEST(PitchingSection, PitchEquationIsLagrangesEquationOfTheSectionsKineticEnergy
 TEST(PitchingSection, HingeForceIsNewtonsLawForTheCentreOfMass) {
   const SectionModel m = plunging_section();
   const double t = 0.0031, h = 1e-6;
-  const SectionState y{0.4, 80.0};
+  const PitchState y{0.4, 80.0};
   const double thdd = -3.0e4;
   auto com = [&](double tau) {
     const double th = y.theta + y.theta_dot * tau + 0.5 * thdd * tau * tau;
@@ -106,7 +106,7 @@ TEST(PitchingSection, ActuatorMomentHoldsAPrescribedPitch) {
   SectionModel m = plunging_section();
   EXPECT_EQ(pitch_actuator_moment(m, 0.001, {0.2, 3.0}, 10.0, 1e-5), 0.0);  // passive: none
   m.pitch = control::Profile(control::Sinusoid{0.5, 100.0, 0.0, 0.0});
-  const SectionState y{0.2, 3.0};
+  const PitchState y{0.2, 3.0};
   const double thdd = 1.0e4, moment = 1e-5;
   const double tau = pitch_actuator_moment(m, 0.001, y, thdd, moment);
   // With the actuator's moment added to the fluid's, the free equation gives the prescribed θ̈.

@@ -9,7 +9,7 @@
 #include "flapsim/cfd/flow_case.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/fsi/fsi_case.hpp"
-#include "flapsim/fsi/section_coupling.hpp"
+#include "flapsim/fsi/pitch_coupling.hpp"
 
 namespace flapsim::fsi {
 namespace {
@@ -25,11 +25,12 @@ History run(const FsiCase& c, long steps = 0) {
   int block = 0;
   for (std::size_t b = 0; b < c.flow.blocks.size(); ++b)
     if (c.flow.blocks[b].name == c.wing_block) block = static_cast<int>(b);
-  SectionState init = c.initial;
+  PitchState init = c.initial;
   if (c.section.pitch) init = {c.section.pitch->evaluate(0.0).value, c.section.pitch->evaluate(0.0).rate};
   const cfd::BlockPose pose{block, section_pose(c.section, c.flow.start_time, init.theta)};
   cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&pose, 1));
-  SectionCoupling coupling(c.section, c.coupling, sim, block, c.wing_parts, init);
+  const SectionBody body(c.section);
+  PitchCoupling coupling(body, c.coupling, sim, block, c.wing_parts, init);
   if (steps == 0) steps = std::lround((c.end_time - c.flow.start_time) / c.time_step);
   History h;
   for (long k = 0; k < steps; ++k) {
@@ -52,7 +53,7 @@ double crossing_frequency(const History& h) {
   return 0.5 * static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
 }
 
-TEST(SectionCoupling, FreeDecayInWaterOscillatesWithThePotentialFlowAddedInertia) {
+TEST(PitchCoupling, FreeDecayInWaterOscillatesWithThePotentialFlowAddedInertia) {
   const FsiCase c = load_fsi_case(kCases + "ellipse_free_decay.yaml", {});
   const History h = run(c);
   const double a = 0.01, b = 0.005;  // the case's ellipse
@@ -76,7 +77,7 @@ TEST(SectionCoupling, FreeDecayInWaterOscillatesWithThePotentialFlowAddedInertia
   for (double th : h.theta) ASSERT_LT(std::abs(th), 1.01 * c.initial.theta);
 }
 
-TEST(SectionCoupling, StaggeredSchemeDivergesInWaterWhereTheStrongOneConverges) {
+TEST(PitchCoupling, StaggeredSchemeDivergesInWaterWhereTheStrongOneConverges) {
   // The strong scheme on this case: FreeDecayInWater... (bounded, a few sub-iterations a step).
   const FsiCase weak = load_fsi_case(kCases + "ellipse_free_decay.yaml", {{"coupling.scheme", "staggered"}});
   try {
@@ -99,7 +100,7 @@ FsiCase coarse_air(const std::string& scheme) {
                         {"flow.blocks.wing.generate.growth", "1.2"}});
 }
 
-TEST(SectionCoupling, WeakAndStrongCouplingAgreeInAir) {
+TEST(PitchCoupling, WeakAndStrongCouplingAgreeInAir) {
   const History weak = run(coarse_air("staggered")), strong = run(coarse_air("strong"));
   ASSERT_EQ(weak.t.size(), strong.t.size());
   double amplitude = 0.0, diff = 0.0;
@@ -113,7 +114,7 @@ TEST(SectionCoupling, WeakAndStrongCouplingAgreeInAir) {
   EXPECT_LT(diff, 0.02 * amplitude);  // achieved: 0.9 % (the staggered scheme's extrapolation)
 }
 
-TEST(SectionCoupling, SubiterationsThatDoNotConvergeStopNamingTheTime) {
+TEST(PitchCoupling, SubiterationsThatDoNotConvergeStopNamingTheTime) {
   const FsiCase c = load_fsi_case(kCases + "ellipse_free_decay.yaml",
                                   {{"coupling.max_subiterations", "1"}, {"coupling.tolerance", "1e-12"}});
   try {
@@ -124,7 +125,7 @@ TEST(SectionCoupling, SubiterationsThatDoNotConvergeStopNamingTheTime) {
   }
 }
 
-TEST(SectionCoupling, PrescribedPitchMovesTheSectionAsTheProfileSays) {
+TEST(PitchCoupling, PrescribedPitchMovesTheSectionAsTheProfileSays) {
   FsiCase c = load_fsi_case(kCases + "ellipse_free_decay.yaml",
                             {{"kinematics", "{pitch: {type: sinusoid, amplitude: 5 deg, frequency: 20 Hz}}"}});
   const History h = run(c, 8);
@@ -132,7 +133,7 @@ TEST(SectionCoupling, PrescribedPitchMovesTheSectionAsTheProfileSays) {
     EXPECT_NEAR(h.theta[i], 5 * std::numbers::pi / 180 * std::sin(2 * std::numbers::pi * 20 * h.t[i]), 1e-14);
 }
 
-TEST(SectionCoupling, ActiveSectionAndPrescribedPlungePitchFlowAreOneMotion) {
+TEST(PitchCoupling, ActiveSectionAndPrescribedPlungePitchFlowAreOneMotion) {
   // The same kinematics written twice: as a coupled section with its pitch prescribed, and as a
   // flow case whose block moves with `type: plunge-pitch` (cfd/block_motion). One profile code.
   const std::string kinematics =

@@ -24,7 +24,7 @@ TEST(SectionQs, SteadyTranslationGivesTheNormalForceOfTheLiftAndDragLaws) {
     // whose rate there is -U); a pitch of +(90 - alpha) tilts the chord to incidence alpha.
     const double w = 2 * kPi * 10.0;
     m.flap = control::Profile(control::Sinusoid{-U / w, 10.0, 0.0, 0.0});
-    const SectionState y{(90.0 - alpha_deg) * kPi / 180, 0.0};
+    const PitchState y{(90.0 - alpha_deg) * kPi / 180, 0.0};
     const SectionQsLoads l = section_qs_loads(q, m, 0.0, y, 0.0);
     EXPECT_NEAR(l.alpha, alpha_deg * kPi / 180, 1e-12);
     const Vec3 v_hat(-1.0, 0.0, 0.0);
@@ -52,7 +52,7 @@ TEST(SectionQs, AddedMassMomentAboutTheLeadingEdgeIsTheClosedForm) {
   const double c = 0.02, thdd = 50.0;
   const SectionQs q = make_section_qs(qs, c, 0.0, Vec3(1.0, 0.0, 0.0));
   SectionModel m;
-  const SectionQsLoads l = section_qs_loads(q, m, 0.0, SectionState{0.3, 0.0}, thdd);
+  const SectionQsLoads l = section_qs_loads(q, m, 0.0, PitchState{0.3, 0.0}, thdd);
   EXPECT_NEAR(l.moment_hinge, -qs.coefficients.C_add * kPi * qs.density * std::pow(c, 4) / 16 * thdd,
               1e-12 * std::abs(l.moment_hinge));
   EXPECT_NEAR(l.normal_force[aero::kAdd], l.force_0.norm() * (l.normal_force[aero::kAdd] > 0 ? 1 : -1), 1e-15);

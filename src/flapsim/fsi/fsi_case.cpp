@@ -40,7 +40,7 @@ void parse_section(const Node& n, SectionModel& s) {
   n.finish();
 }
 
-void parse_kinematics(const Node& n, const std::string& base, SectionModel& s, SectionState& init) {
+void parse_kinematics(const Node& n, const std::string& base, SectionModel& s, PitchState& init) {
   if (auto st = n.optional_child("stroke")) {
     s.stroke_radius = st->quantity("radius", kLength, Bounds::positive());
     Vec3 d = vec2(st->vector_or("direction", kOne, 2, {1.0, 0.0}));
@@ -59,6 +59,39 @@ void parse_kinematics(const Node& n, const std::string& base, SectionModel& s, S
     i->finish();
   }
   n.finish();
+}
+
+// The 3D wing: the wing tier's case file and its placement in the flow case.
+void parse_wing(const Node& n, const std::string& base, const std::map<std::string, std::string>& overrides,
+                FsiCase& fc) {
+  const std::string file = config::resolve_path(base, n.string("case"));
+  const auto vec3 = [&](const char* key, const std::vector<double>& dflt) {
+    const std::vector<double> v = n.vector_or(key, kLength, 3, dflt);
+    return Vec3(v[0], v[1], v[2]);
+  };
+  fc.placement.root = vec3("root", {0.0, 0.0, 0.0});
+  const auto axis = [&](const char* key, const std::vector<double>& dflt) {
+    const std::vector<double> v = n.vector_or(key, kOne, 3, dflt);
+    const Vec3 a(v[0], v[1], v[2]);
+    if (!(a.norm() > 0.0)) n.fail(key, "must not be zero");
+    return Vec3(a.normalized());
+  };
+  fc.placement.stroke_axis = axis("stroke_axis", {1.0, 0.0, 0.0});
+  fc.placement.hinge_axis = axis("hinge_axis", {0.0, 1.0, 0.0});
+  if (std::abs(fc.placement.stroke_axis.dot(fc.placement.hinge_axis)) > 1e-6)
+    n.fail("hinge_axis", "must be normal to stroke_axis (the pitch axis lies in the stroke plane)");
+  n.finish();
+  try {
+    fc.wing = config::load_wing_case(file, overrides);
+  } catch (const Error& e) {
+    throw ConfigError(fmt::format("{}: {}", n.where("case"), e.what()));
+  }
+  const wing::WingModel& m = fc.wing->model;
+  fc.initial = {fc.wing->run.theta0, fc.wing->run.theta_dot0};
+  fc.frequency = m.flap.frequency();
+  if (m.pitch && fc.frequency == 0.0) fc.frequency = m.pitch->frequency();
+  fc.skip_cycles = fc.wing->run.skip_cycles;
+  fc.resolved.values["wing"]["resolved"] = fc.wing->resolved.values;
 }
 
 CouplingSettings parse_coupling(const Node& n) {
@@ -81,11 +114,15 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   FsiCase fc;
   fc.file = file;
   fc.overrides = overrides;
-  // Overrides of the flow case travel under flow.<its key>.
-  std::map<std::string, std::string> own, flow_overrides;
+  // Overrides of the flow case travel under flow.<its key>, those of the wing case under
+  // wing.<its key>.
+  std::map<std::string, std::string> own, flow_overrides, wing_overrides;
   for (const auto& [k, v] : overrides) {
     const bool own_flow_key = k == "flow.case" || k == "flow.block" || k.rfind("flow.patches", 0) == 0;
+    const bool own_wing_key = k == "wing.case" || k.rfind("wing.root", 0) == 0 ||
+                              k.rfind("wing.stroke_axis", 0) == 0 || k.rfind("wing.hinge_axis", 0) == 0;
     if (k.rfind("flow.", 0) == 0 && !own_flow_key) flow_overrides[k.substr(5)] = v;
+    else if (k.rfind("wing.", 0) == 0 && !own_wing_key) wing_overrides[k.substr(5)] = v;
     else own[k] = v;
   }
   auto source = std::make_shared<config::Source>(config::Source{file, own});
@@ -96,20 +133,33 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   root.string_or("description", "");
   root.choice_or("kind", {"fsi"}, "fsi");
 
-  parse_section(root.child("section"), fc.section);
-  parse_kinematics(root.child("kinematics"), base, fc.section, fc.initial);
+  if (auto w = root.optional_child("wing")) {
+    for (const char* k : {"section", "kinematics", "qs"})
+      if (root.has(k)) root.fail(k, "a 3D wing case ('wing:') takes its structure, kinematics and QS set from the "
+                                    "wing case; remove this section");
+    parse_wing(*w, base, wing_overrides, fc);
+  } else {
+    if (!wing_overrides.empty())
+      throw ConfigError(fmt::format("--set {}: the case has no 'wing' section", "wing." + wing_overrides.begin()->first));
+    parse_section(root.child("section"), fc.section);
+    parse_kinematics(root.child("kinematics"), base, fc.section, fc.initial);
+    fc.frequency = fc.section.stroke_radius > 0.0 ? fc.section.flap.frequency() : 0.0;
+    if (fc.section.pitch && fc.frequency == 0.0) fc.frequency = fc.section.pitch->frequency();
+  }
   if (auto c = root.optional_child("coupling")) fc.coupling = parse_coupling(*c);
   else fc.resolved.values["coupling"] = {{"scheme", "staggered"}};
-  fc.frequency = fc.section.stroke_radius > 0.0 ? fc.section.flap.frequency() : 0.0;
-  if (fc.section.pitch && fc.frequency == 0.0) fc.frequency = fc.section.pitch->frequency();
 
   const Node time = root.child("time");
   if (time.has("end") == time.has("cycles")) time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
+  // A start at a stroke reversal (φ̇ = 0) spares the flow the impulsive start at full stroke
+  // speed that φ = A sin ωt from t = 0 would be.
+  const double start = time.quantity_or("start", kTime, 0.0, Bounds::non_negative());
   if (time.has("cycles")) {
     if (!(fc.frequency > 0.0)) time.fail("cycles", "the case has no periodic flapping or pitch profile; give 'end'");
-    fc.end_time = time.quantity("cycles", kOne, Bounds::positive()) / fc.frequency;
+    fc.end_time = start + time.quantity("cycles", kOne, Bounds::positive()) / fc.frequency;
   } else {
     fc.end_time = time.quantity("end", kTime, Bounds::positive());
+    if (!(fc.end_time > start)) time.fail("end", "must be after 'start'");
   }
   if (time.has("steps_per_cycle")) {
     if (!(fc.frequency > 0.0)) time.fail("steps_per_cycle", "the case has no periodic profile; give 'step'");
@@ -118,7 +168,7 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   } else {
     fc.time_step = time.quantity("step", kTime, Bounds::positive());
   }
-  if (fc.time_step > fc.end_time) time.fail("step", "the time step is longer than the run");
+  if (fc.time_step > fc.end_time - start) time.fail("step", "the time step is longer than the run");
   time.finish();
   if (auto av = root.optional_child("averaging")) {
     fc.skip_cycles = av->quantity_or("skip_cycles", kOne, fc.skip_cycles, Bounds::non_negative());
@@ -129,7 +179,7 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
     out->finish();
   }
 
-  std::optional<Node> qs_node = root.optional_child("qs");
+  std::optional<Node> qs_node = fc.wing ? std::nullopt : root.optional_child("qs");
   const Node flow = root.child("flow");
   const std::string flow_file = config::resolve_path(base, flow.string("case"));
   fc.wing_block = flow.string("block");
@@ -147,6 +197,7 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   // The flow case runs on this case's clock.
   flow_overrides["time.step"] = fmt::format("{:.17g} s", fc.time_step);
   flow_overrides["time.end"] = fmt::format("{:.17g} s", fc.end_time);
+  flow_overrides["time.start"] = fmt::format("{:.17g} s", start);
   try {
     fc.flow = cfd::load_flow_case(flow_file, flow_overrides);
   } catch (const Error& e) {
@@ -159,9 +210,11 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   if (!wing->motion.is_static() || wing->deformation)
     throw ConfigError(fmt::format("{}: block '{}' has a motion of its own in {}; the section moves it (remove "
                                   "its 'motion')", flow.where("block"), fc.wing_block, flow_file));
-  if (wing->mesh.dimension() != 2)
-    throw ConfigError(fmt::format("{}: block '{}' is {}D; a pitching section needs a 2D flow (3D wings: not yet)",
-                                  flow.where("block"), fc.wing_block, wing->mesh.dimension()));
+  if (wing->mesh.dimension() != (fc.wing ? 3 : 2))
+    throw ConfigError(fmt::format("{}: block '{}' is {}D; {}", flow.where("block"), fc.wing_block,
+                                  wing->mesh.dimension(),
+                                  fc.wing ? "a 3D wing ('wing:') needs a 3D flow" : "a pitching section needs a 2D flow "
+                                                                                     "(3D wings: 'wing:')"));
   for (const auto& p : patches) {
     bool found = false;
     for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;

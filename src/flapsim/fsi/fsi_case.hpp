@@ -1,27 +1,34 @@
 #pragma once
 /// @file
-/// Coupled section case files (`flapsim fsi CASE.yaml`): a 2D wing section (structure, hinge,
-/// flapping profile of the wing tier), a flow case it moves in, the coupling scheme and the time
-/// span. Layout in docs/user-guide.md ("Coupled cases").
+/// Coupled case files (`flapsim fsi CASE.yaml`): a pitching body — a 2D wing section (structure,
+/// hinge, flapping profile of the wing tier) or the wing tier's 3D wing (a wing case file, placed
+/// in the flow) — a flow case it moves in, the coupling scheme and the time span. Layout in
+/// docs/user-guide.md ("Coupled cases").
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "flapsim/cfd/flow_case.hpp"
-#include "flapsim/fsi/section_coupling.hpp"
+#include "flapsim/config/wing_case.hpp"
+#include "flapsim/fsi/pitching_section.hpp"
+#include "flapsim/fsi/pitching_wing.hpp"
+#include "flapsim/fsi/pitch_coupling.hpp"
 #include "flapsim/fsi/section_qs.hpp"
 
 namespace flapsim::fsi {
 
-/// A parsed, validated coupled section case.
+/// A parsed, validated coupled case.
 struct FsiCase {
   std::string file;
   std::string name;
   std::map<std::string, std::string> overrides;
   config::Resolved resolved;
-  SectionModel section;
-  SectionState initial;
+  SectionModel section;            ///< 2D (`section:`); unused with `wing`
+  /// 3D (`wing:`): the wing tier's case (its model, QS set and initial pitch) and placement.
+  std::optional<config::WingCase> wing;
+  WingPlacement placement;
+  PitchState initial;
   CouplingSettings coupling;
   cfd::FlowCase flow;              ///< the flow case (its time step and end from this case)
   std::string wing_block;          ///< the section's block of the flow case
@@ -36,8 +43,10 @@ struct FsiCase {
 };
 
 /// Loads a case; `--set` keys under `flow.` other than `flow.case`, `flow.block` and
-/// `flow.patches` are passed to the flow case (`flow.solver.outer_iterations=8`). Errors are
-/// ConfigError / IoError / MeshError naming the file, line and key.
+/// `flow.patches` are passed to the flow case (`flow.solver.outer_iterations=8`), and keys
+/// under `wing.` other than `wing.case` and the placement keys to the wing case
+/// (`wing.hinge.stiffness=2uN*m/rad`). Errors are ConfigError / IoError / MeshError naming the
+/// file, line and key.
 FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::string>& overrides);
 
 }  // namespace flapsim::fsi

@@ -35,7 +35,7 @@ cfd::mesh::RigidPose section_pose(const SectionModel& m, double t, double theta)
 
 // Lagrange's equation of the section (pitching_section.hpp; the 2D counterpart of Eq. 2.7):
 // I_h θ̈ = M_fluid - m r̈ · (ẑ × R s) - c θ̇ - k (θ - θ_rest).
-double pitch_acceleration(const SectionModel& m, double t, const SectionState& y, double moment_fluid) {
+double pitch_acceleration(const SectionModel& m, double t, const PitchState& y, double moment_fluid) {
   const Vec3 a = hinge_motion(m, t).acceleration;
   const Vec3 s = rotation_z(y.theta) * m.com_offset_0;
   const double inertial = m.mass * a.dot(perp(s));
@@ -43,14 +43,14 @@ double pitch_acceleration(const SectionModel& m, double t, const SectionState& y
 }
 
 // Newton for the centre of mass p = r + R s: p̈ = r̈ + θ̈ ẑ × R s - θ̇² R s (the section's Eq. 2.8).
-Vec3 hinge_force(const SectionModel& m, double t, const SectionState& y, double theta_ddot, const Vec3& force_fluid) {
+Vec3 hinge_force(const SectionModel& m, double t, const PitchState& y, double theta_ddot, const Vec3& force_fluid) {
   const Vec3 a = hinge_motion(m, t).acceleration;
   const Vec3 s = rotation_z(y.theta) * m.com_offset_0;
   const Vec3 a_com = a + theta_ddot * perp(s) - y.theta_dot * y.theta_dot * s;
   return m.mass * a_com - force_fluid;
 }
 
-double pitch_actuator_moment(const SectionModel& m, double t, const SectionState& y, double theta_ddot,
+double pitch_actuator_moment(const SectionModel& m, double t, const PitchState& y, double theta_ddot,
                              double moment_fluid) {
   if (!m.pitch) return 0.0;
   return m.inertia * (theta_ddot - pitch_acceleration(m, t, y, moment_fluid));

@@ -14,10 +14,9 @@
 
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/control/profile.hpp"
+#include "flapsim/fsi/pitching_body.hpp"
 
 namespace flapsim::fsi {
-
-using Vec3 = cfd::mesh::Vec3;
 
 /// Immutable parameters of a pitching section (per unit span).
 struct SectionModel {
@@ -36,12 +35,6 @@ struct SectionModel {
   std::optional<control::Profile> pitch;       ///< set: pitch prescribed (active mode)
 };
 
-/// State of the pitch degree of freedom.
-struct SectionState {
-  double theta = 0.0;      ///< [rad]
-  double theta_dot = 0.0;  ///< [rad/s]
-};
-
 /// Hinge position, velocity and acceleration at t [m, m/s, m/s^2].
 struct HingeMotion {
   Vec3 position = Vec3::Zero();
@@ -54,16 +47,36 @@ HingeMotion hinge_motion(const SectionModel& model, double t);
 cfd::mesh::RigidPose section_pose(const SectionModel& model, double t, double theta);
 
 /// θ̈ for a fluid moment M_fluid about the hinge [N*m/m] (the equation of the file comment).
-double pitch_acceleration(const SectionModel& model, double t, const SectionState& y, double moment_fluid);
+double pitch_acceleration(const SectionModel& model, double t, const PitchState& y, double moment_fluid);
 
 /// Force the hinge must apply to the section [N/m]: m p̈_com - F_fluid.
-Vec3 hinge_force(const SectionModel& model, double t, const SectionState& y, double theta_ddot,
+Vec3 hinge_force(const SectionModel& model, double t, const PitchState& y, double theta_ddot,
                  const Vec3& force_fluid);
 
 /// Moment the hinge actuator must add to hold a prescribed pitch [N*m/m] (0 if passive):
 /// I_h θ̈ + m r̈ · (ẑ × R s) - M_fluid - (spring and damper).
-double pitch_actuator_moment(const SectionModel& model, double t, const SectionState& y, double theta_ddot,
+double pitch_actuator_moment(const SectionModel& model, double t, const PitchState& y, double theta_ddot,
                              double moment_fluid);
+
+/// The section as the coupling sees it (the moment about the hinge is its z component).
+class SectionBody final : public PitchingBody {
+ public:
+  explicit SectionBody(const SectionModel& model) : model_(model) {}
+  cfd::mesh::RigidPose pose(double t, double theta) const override { return section_pose(model_, t, theta); }
+  Vec3 moment_point(double t) const override { return hinge_motion(model_, t).position; }
+  double hinge_moment(double, double, const Vec3& moment_0) const override { return moment_0.z(); }
+  double pitch_acceleration(double t, const PitchState& y, double moment) const override {
+    return fsi::pitch_acceleration(model_, t, y, moment);
+  }
+  std::optional<control::AngleSample> prescribed_pitch(double t) const override {
+    if (!model_.pitch) return std::nullopt;
+    return model_.pitch->evaluate(t);
+  }
+  double pitch_inertia() const override { return model_.inertia; }
+
+ private:
+  const SectionModel& model_;
+};
 
 /// Potential-flow added moment of inertia of an ellipse with semi-axes a (chord/2) and b rotating
 /// about a hinge on its major axis, `offset` from its centre [kg*m^2/m]:

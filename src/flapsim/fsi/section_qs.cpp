@@ -43,7 +43,7 @@ SectionStripMotion section_strip_motion(const SectionQs& q, const SectionModel& 
   return s;
 }
 
-SectionQsLoads section_qs_loads(const SectionQs& q, const SectionModel& m, double t, const SectionState& y,
+SectionQsLoads section_qs_loads(const SectionQs& q, const SectionModel& m, double t, const PitchState& y,
                                 double theta_ddot) {
   const SectionStripMotion s = section_strip_motion(q, m, t, y.theta, y.theta_dot, theta_ddot);
   const aero::QsLoads l = aero::qs_loads_elementwise(q.strip, q.model, s.motion);

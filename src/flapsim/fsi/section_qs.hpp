@@ -48,7 +48,7 @@ struct SectionQsLoads {
   std::array<double, aero::kComponents> normal_force{};
   double alpha = 0.0;  ///< angle of attack [rad]
 };
-SectionQsLoads section_qs_loads(const SectionQs& qs, const SectionModel& model, double t, const SectionState& y,
+SectionQsLoads section_qs_loads(const SectionQs& qs, const SectionModel& model, double t, const PitchState& y,
                                 double theta_ddot);
 
 }  // namespace flapsim::fsi

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The pitching section driven by the flow's hinge moment (the weakly coupled FSI of Fig. 2.3 a,
-/// in one process): per time step the structure and the flow exchange the pose of the section's
-/// block and the fluid's moment about the hinge.
+/// A pitching body (a 2D section or the wing tier's 3D wing) driven by the flow's hinge moment
+/// (the weakly coupled FSI of Fig. 2.3 a, in one process): per time step the structure and the
+/// flow exchange the pose of the body's block and the fluid's moment about the hinge.
 ///  - staggered (weak): RK4 with the hinge moment extrapolated from the last samples (Eq. 3.43),
 ///    then one flow step at the new pose; the dissertation's scheme. Unstable when the fluid's
 ///    added inertia exceeds the structure's by a margin (the added-mass effect, Sec. 2.3.6).
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "flapsim/cfd/flow_simulation.hpp"
-#include "flapsim/fsi/pitching_section.hpp"
+#include "flapsim/fsi/pitching_body.hpp"
 #include "flapsim/integrate/extrapolated_rk4.hpp"
 
 namespace flapsim::fsi {
@@ -38,23 +38,25 @@ struct CouplingSettings {
 /// What one coupled step produced.
 struct CoupledStep {
   double time = 0.0;
-  SectionState state;
+  PitchState state;
   double theta_ddot = 0.0;      ///< [rad/s^2]
-  double moment_fluid = 0.0;    ///< about the hinge, z [N*m/m]
-  Vec3 force_fluid = Vec3::Zero();  ///< [N/m]
+  double moment_fluid = 0.0;    ///< about the pitch axis [N*m; N*m/m for a section]
+  Vec3 moment_0 = Vec3::Zero();  ///< the whole fluid moment about the body's moment point, F0
+  Vec3 force_fluid = Vec3::Zero();  ///< F0 [N; N/m for a section]
   int subiterations = 1;        ///< flow steps this step took
   double residual = 0.0;        ///< strong: last |θ_structure - θ_flow| [rad]
   cfd::StepReport flow;         ///< the last flow step's report (timings summed over sub-iterations)
   double coupling_seconds = 0.0;  ///< the step's wall time outside the flow solver
 };
 
-/// Couples a SectionModel to the block `wing_block` of a FlowSimulation built with that block
+/// Couples a PitchingBody to the block `wing_block` of a FlowSimulation built with that block
 /// driven and placed at the initial pitch.
-class SectionCoupling {
+class PitchCoupling {
  public:
-  /// `wing_parts`: the patches (union names) or immersed block whose loads act on the section.
-  SectionCoupling(const SectionModel& model, CouplingSettings settings, cfd::FlowSimulation& sim,
-                  int wing_block, std::vector<std::string> wing_parts, SectionState initial);
+  /// `wing_parts`: the patches (union names) or immersed block whose loads act on the body.
+  /// The body must outlive the coupling.
+  PitchCoupling(const PitchingBody& body, CouplingSettings settings, cfd::FlowSimulation& sim,
+                  int wing_block, std::vector<std::string> wing_parts, PitchState initial);
 
   /// Advances structure and flow by dt. Throws SimulationError naming the time and the reason
   /// when the pitch diverges or the sub-iterations do not converge (the flow then holds the last
@@ -67,20 +69,20 @@ class SectionCoupling {
   struct Rk4System;
   /// The structure's implicit step to t_new for the flow's moment there (BDF2, or implicit Euler
   /// with `first`).
-  SectionState implicit_step(double t_new, double dt, double moment) const;
-  /// The fluid's loads on the section about its hinge at time t (the flow's current placement).
+  PitchState implicit_step(double t_new, double dt, double moment) const;
+  /// The fluid's loads on the body about its hinge at time t (the flow's current placement).
   cfd::Loads hinge_loads(double t) const;
   /// Fills a step's fluid moment, force and pitch acceleration from its loads.
   void measure(CoupledStep& s, const cfd::Loads& loads) const;
 
-  const SectionModel& model_;
+  const PitchingBody& body_;
   CouplingSettings settings_;
   cfd::FlowSimulation& sim_;
   int block_;
   std::vector<std::string> parts_;
   integrate::LoadHistory<double> history_;
   CoupledStep current_;
-  SectionState previous_;   ///< at t_{n-1} (BDF2)
+  PitchState previous_;   ///< at t_{n-1} (BDF2)
   bool has_previous_ = false;
 };
 

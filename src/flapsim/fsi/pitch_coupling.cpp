@@ -1,4 +1,4 @@
-#include "flapsim/fsi/section_coupling.hpp"
+#include "flapsim/fsi/pitch_coupling.hpp"
 
 #include <cmath>
 
@@ -11,51 +11,47 @@ namespace flapsim::fsi {
 
 // The pitch ODE in the form integrate::extrapolated_rk4_step takes: load(t_n, y_n) is the flow's
 // moment at the start of the step, derivative() the pitch equation for a given moment.
-struct SectionCoupling::Rk4System {
+struct PitchCoupling::Rk4System {
   using State = std::array<double, 2>;
   using Load = double;
-  const SectionModel& model;
+  const PitchingBody& body;
   double moment_now;
   Load load(double, const State&) const { return moment_now; }
   State derivative(double t, const State& y, Load moment) const {
-    return {y[1], pitch_acceleration(model, t, SectionState{y[0], y[1]}, moment)};
+    return {y[1], body.pitch_acceleration(t, PitchState{y[0], y[1]}, moment)};
   }
 };
 
-SectionCoupling::SectionCoupling(const SectionModel& model, CouplingSettings settings, cfd::FlowSimulation& sim,
-                                 int wing_block, std::vector<std::string> wing_parts, SectionState initial)
-    : model_(model), settings_(settings), sim_(sim), block_(wing_block), parts_(std::move(wing_parts)) {
-  if (!(model.inertia > 0.0)) throw ConfigError("pitching section: the hinge inertia must be positive");
+PitchCoupling::PitchCoupling(const PitchingBody& body, CouplingSettings settings, cfd::FlowSimulation& sim,
+                             int wing_block, std::vector<std::string> wing_parts, PitchState initial)
+    : body_(body), settings_(settings), sim_(sim), block_(wing_block), parts_(std::move(wing_parts)) {
+  if (!(body.pitch_inertia() > 0.0)) throw ConfigError("pitching body: the pitch inertia must be positive");
   if (settings_.extrapolation_samples < 1 || settings_.extrapolation_order < 0)
     throw ConfigError("coupling: extrapolation needs samples >= 1 and order >= 0");
   history_.order = settings_.extrapolation_order;
   history_.samples = settings_.extrapolation_samples;
   current_.time = sim.time();
   current_.state = initial;
-  if (model.pitch) {
-    const auto p = model.pitch->evaluate(current_.time);
-    current_.state = {p.value, p.rate};
-  }
+  if (const auto p = body.prescribed_pitch(current_.time)) current_.state = {p->value, p->rate};
   measure(current_, hinge_loads(current_.time));
 }
 
-// Loads on the section at its current placement, and the pitch acceleration they give.
-cfd::Loads SectionCoupling::hinge_loads(double t) const {
-  return sim_.loads(parts_, hinge_motion(model_, t).position);
-}
+// Loads on the body at its current placement, moments about its hinge point.
+cfd::Loads PitchCoupling::hinge_loads(double t) const { return sim_.loads(parts_, body_.moment_point(t)); }
 
-void SectionCoupling::measure(CoupledStep& s, const cfd::Loads& l) const {
-  s.moment_fluid = l.moment.z();
+void PitchCoupling::measure(CoupledStep& s, const cfd::Loads& l) const {
+  s.moment_fluid = body_.hinge_moment(s.time, s.state.theta, l.moment);
+  s.moment_0 = l.moment;
   s.force_fluid = l.total();
-  s.theta_ddot = model_.pitch ? model_.pitch->evaluate(s.time).accel
-                              : pitch_acceleration(model_, s.time, s.state, s.moment_fluid);
+  const auto p = body_.prescribed_pitch(s.time);
+  s.theta_ddot = p ? p->accel : body_.pitch_acceleration(s.time, s.state, s.moment_fluid);
 }
 
-SectionState SectionCoupling::implicit_step(double t_new, double dt, double moment) const {
+PitchState PitchCoupling::implicit_step(double t_new, double dt, double moment) const {
   // BDF2: v' = (3 x' - 4 x + x_) / 2dt for both θ and θ̇ (implicit Euler: v' = (x' - x) / dt);
   // the pitch equation at t_new is solved for θ' by the secant method (it is linear in θ' but
   // for the hinge-acceleration term's R(θ')).
-  const SectionState& y = current_.state;
+  const PitchState& y = current_.state;
   const bool bdf2 = has_previous_ && sim_.flow_case().model.discretisation.time == cfd::fvm::TimeScheme::bdf2;
   const auto rate = [&](double x_new, double x, double x_old) {
     return bdf2 ? (3.0 * x_new - 4.0 * x + x_old) / (2.0 * dt) : (x_new - x) / dt;
@@ -63,7 +59,7 @@ SectionState SectionCoupling::implicit_step(double t_new, double dt, double mome
   const auto residual = [&](double th) {
     const double thd = rate(th, y.theta, previous_.theta);
     const double thdd = rate(thd, y.theta_dot, previous_.theta_dot);
-    return thdd - pitch_acceleration(model_, t_new, SectionState{th, thd}, moment);
+    return thdd - body_.pitch_acceleration(t_new, PitchState{th, thd}, moment);
   };
   double x0 = y.theta + dt * y.theta_dot, x1 = x0 + 1e-6 + 1e-6 * std::abs(x0);
   double f0 = residual(x0), f1 = residual(x1);
@@ -76,15 +72,15 @@ SectionState SectionCoupling::implicit_step(double t_new, double dt, double mome
   return {x1, rate(x1, y.theta, previous_.theta)};
 }
 
-CoupledStep SectionCoupling::step(double dt) {
+CoupledStep PitchCoupling::step(double dt) {
   const auto wall0 = SteadyClock::now();
   const double t = current_.time, t_new = t + dt;
   CoupledStep next;
   next.time = t_new;
   double flow_seconds = 0.0;
-  cfd::Loads loads;  // on the section at t_new, after the (last) flow step
+  cfd::Loads loads;  // on the body at t_new, after the (last) flow step
   auto advance_flow = [&](double theta) {
-    const cfd::BlockPose pose{block_, section_pose(model_, t_new, theta)};
+    const cfd::BlockPose pose{block_, body_.pose(t_new, theta)};
     next.flow = sim_.advance(t_new, std::span<const cfd::BlockPose>(&pose, 1));
     flow_seconds += next.flow.flow_seconds;
     loads = hinge_loads(t_new);
@@ -97,23 +93,23 @@ CoupledStep SectionCoupling::step(double dt) {
       throw SimulationError(fmt::format(
           "coupled pitch diverged at t = {:.6g} s: theta = {:.4g} rad ({}; |theta| limit {} rad); the last flow step "
           "{} (continuity residual {:.3g} after {} outer iterations). A fluid added inertia larger than the "
-          "section's makes the staggered scheme unstable (Sec. 2.3.6): use coupling.scheme: strong; flow steps that "
+          "structure's makes the staggered scheme unstable (Sec. 2.3.6): use coupling.scheme: strong; flow steps that "
           "do not converge give wrong hinge moments: raise flow.solver.outer_iterations",
           t_new, theta, what, settings_.divergence_angle, f.converged ? "converged" : "did not converge",
           f.continuity_residual, f.outer_iterations));
     }
   };
 
-  if (model_.pitch) {  // active mode: the pitch is prescribed, the flow only reports
-    const auto p = model_.pitch->evaluate(t_new);
-    next.state = {p.value, p.rate};
-    advance_flow(p.value);
+  if (const auto p = body_.prescribed_pitch(t_new)) {  // active mode: the flow only reports
+    next.state = {p->value, p->rate};
+    advance_flow(p->value);
   } else {
     // Predictor: RK4 with the moment extrapolated from the samples up to t_n (Eq. 3.43).
-    Rk4System sys{model_, current_.moment_fluid};
+    Rk4System sys{body_, current_.moment_fluid};
     Rk4System::State y{current_.state.theta, current_.state.theta_dot};
     integrate::extrapolated_rk4_step(sys, t, y, dt, history_);
     next.state = {y[0], y[1]};
+    body_.project(next.state);
     check(next.state.theta, "predictor");
     if (settings_.scheme == CouplingScheme::staggered) {
       advance_flow(next.state.theta);
@@ -125,7 +121,8 @@ CoupledStep SectionCoupling::step(double dt) {
         if (k > 0) sim_.restore(start);
         advance_flow(theta_flow);
         next.subiterations = k + 1;
-        const SectionState s = implicit_step(t_new, dt, loads.moment.z());
+        PitchState s = implicit_step(t_new, dt, body_.hinge_moment(t_new, theta_flow, loads.moment));
+        body_.project(s);
         check(s.theta, fmt::format("sub-iteration {}", k + 1).c_str());
         const double r = s.theta - theta_flow;
         next.state = s;
