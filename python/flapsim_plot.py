@@ -640,6 +640,44 @@ def section_figure(series, results, window):
     return fig
 
 
+def wing_fsi_figure(series, results, window):
+    """A 3D wing coupled to the flow (flapsim fsi with `wing:`): angles, lift and drag, the
+    moment about the pitch axis, drive power; the QS loads along the same motion dashed."""
+    t = series["t[s]"]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    axes[0].plot(t, np.degrees(series["theta[rad]"]), label="pitch theta")
+    axes[0].plot(t, np.degrees(series["phi[rad]"]), label="flap phi")
+    axes[0].set_ylabel("angle [deg]")
+    for col, qs_col, name, color in (("lift[N]", "qs_lift[N]", "lift", "C0"), ("drag[N]", "qs_drag[N]", "drag", "C1")):
+        axes[1].plot(t, 1e3 * series[col], label=f"{name} (CFD)", color=color)
+        if qs_col in series:
+            axes[1].plot(t, 1e3 * series[qs_col], "--", label=f"{name} (QS)", color=color)
+    axes[1].set_ylabel("force [mN]")
+    axes[2].plot(t, 1e6 * series["tau_aero_pitch[N*m]"], label="fluid moment about the pitch axis (CFD)", color="C2")
+    if "qs_tau_aero_pitch[N*m]" in series:
+        axes[2].plot(t, 1e6 * series["qs_tau_aero_pitch[N*m]"], "--", label="the same, QS", color="C2")
+    axes[2].plot(t, 1e6 * series["tau_hinge[N*m]"], label="hinge spring", color="C3")
+    axes[2].set_ylabel("moment [uN*m]")
+    axes[3].plot(t, 1e3 * series["power[W]"], label="drive power")
+    axes[3].set_ylabel("power [mW]")
+    axes[3].set_xlabel("t [s]")
+    for ax, key, scale in zip(axes, (None, "mean_lift[N]", None, "mean_power[W]"), (1, 1e3, 1, 1e3)):
+        if key == "mean_lift[N]" and "qs_mean_lift[N]" in results:
+            ax.axhline(scale * results["qs_mean_lift[N]"], color="C0", ls=":", lw=0.8,
+                       label=f"QS cycle mean {results['qs_mean_lift[mg]']:.4g} mg")
+        if window is not None:
+            ax.axvspan(window[0], window[1], color="0.92", zorder=0)
+        if key is not None and key in results:
+            label = f"cycle mean {results['mean_lift[mg]']:.4g} mg" if key == "mean_lift[N]" else \
+                f"cycle mean {scale * results[key]:.4g}"
+            ax.axhline(scale * results[key], color="k", ls="--", lw=0.8, label=label)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle("3D wing coupled to the flow")
+    fig.tight_layout()
+    return fig
+
+
 def coupling_figure(series):
     t = series["t[s]"]
     fig, ax = plt.subplots(figsize=(7, 3.5))
@@ -659,7 +697,10 @@ def fsi_plots(run_dir, out_dir):
     except (OSError, ValueError) as e:
         raise PlotError(f"{run_dir / 'summary.json'}: {e}") from e
     window = results.get("averaging_window[s]")
-    yield save(section_figure(series, results, window), out_dir / "section.png")
+    if "lift[N]" in series:
+        yield save(wing_fsi_figure(series, results, window), out_dir / "wing.png")
+    else:
+        yield save(section_figure(series, results, window), out_dir / "section.png")
     if np.any(series["subiterations[1]"] > 1):
         yield save(coupling_figure(series), out_dir / "coupling.png")
     yield save(residuals_figure(run_dir / "residuals.csv"), out_dir / "residuals.png")

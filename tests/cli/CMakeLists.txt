@@ -269,6 +269,21 @@ flapsim_cli_test(fsi_unknown_patch_is_named 1 [[flow\.patches: block 'wing' has 
 flapsim_cli_test(fsi_non_physical_inertia_is_named 1 [[section\.inertia: non-physical value -1 kg\*m]]
   -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --out @TMP@/run --set section.inertia=-1)
 flapsim_cli_test(help_lists_fsi 0 [[^$]] --stdout [[^ +fsi +]] -- ${FLAPSIM} --help)
+# The 3D wing (`wing:`): a coarse wing block, three steps from the stroke reversal, then its plot.
+set(FSI_WING_COARSE "--set flow.blocks.wing.generate.cells_per_chord=3 --set flow.blocks.wing.generate.margin=5mm --set flow.blocks.background.generate.lo=[-0.010,-0.008,-0.008] --set flow.blocks.background.generate.hi=[0.008,0.024,0.024] --set flow.blocks.background.generate.cells=[18,32,32] --set time.cycles=0.015")
+flapsim_cli_test(fsi_wing_3d_writes_the_wing_tier_columns_and_its_plot 0 [[^$]] --stdout [[wing\.png]]
+  --pre "${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run -q ${FSI_WING_COARSE}"
+  --check [[head -1 @TMP@/run/timeseries.csv | grep -q '^t\[s\],phi\[rad\],theta\[rad\].*lift\[N\],drag\[N\],force_normal\[N\],tau_aero_pitch\[N\*m\].*tau_drive\[N\*m\].*power\[W\].*lift_total\[N\].*moment_z\[N\*m\].*qs_lift\[N\].*qs_tau_aero_pitch' && test $(wc -l < @TMP@/run/timeseries.csv) -eq 5 && head -1 @TMP@/run/residuals.csv | grep -q momentum_z && head -1 @TMP@/run/forces.csv | grep -q 'wing/wall_pressure_fz\[N\].*wing/wall_m_pitch' && grep -q '"status": "ok"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} plot @TMP@/run)
+set_tests_properties(cli.fsi_wing_3d_writes_the_wing_tier_columns_and_its_plot PROPERTIES LABELS "cli;cfd_validation" TIMEOUT 600)
+flapsim_cli_test(fsi_wing_case_with_section_keys_is_refused 1 [[section: a 3D wing case \('wing:'\) takes its structure]]
+  -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run "--set=section={inertia: 1}")
+flapsim_cli_test(fsi_wing_in_a_2d_flow_is_refused 1 [[flow\.block: block 'wing' is 2D. a 3D wing \('wing:'\) needs a 3D flow]]
+  -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run --set flow.case=section_air_flow.yaml)
+flapsim_cli_test(fsi_wing_unknown_wing_case_key_is_named_in_the_wing_case 1 [[wing\.case: --set hinge\.stifness=1: unknown key]]
+  -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run --set wing.hinge.stifness=1)
+flapsim_cli_test(fsi_wing_hinge_axis_along_the_stroke_axis_is_refused 1 [[wing\.hinge_axis: must be normal to stroke_axis]]
+  -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run "--set=wing.hinge_axis=[1, 0, 0]")
 flapsim_cli_test(cfd_flapping_plate_wing_3d_runs_on_overset_grids 0 [[grid motion and overset assembly: [0-9.]+ % of the run time]]
   --check [[test -s @TMP@/run/wing.pvd && test $(wc -l < @TMP@/run/forces.csv) -eq 4 && grep -q '"status": "ok"' @TMP@/run/summary.json]]
   -- ${FLAPSIM} cfd ${CFD}/flapping_plate_wing_3d.yaml --out @TMP@/run --set time.end=0.04 --set solver.outer_iterations=8)
