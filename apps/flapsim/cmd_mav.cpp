@@ -26,10 +26,15 @@ void register_mav(CLI::App& app) {
     const auto r = io::run_mav_case(mc, dir, [&](double t) { progress(t); });
     progress.done();
     if (!opts->common.quiet) {
-      spdlog::info("{}: after {:g} s the body is at x_b = {:.4g} m, z_b = {:.4g} m, pitch {:.3g} rad; "
-                   "mean wing vertical force {:.3g} x weight",
-                   mc.name, mc.t_end, r.at("final_x_b[m]"), r.at("final_z_b[m]"),
-                   r.at("final_pitch_b[rad]"), r.at("mean_wing_vertical_force_over_weight"));
+      // The force over weight exists only with a weight (gravity may be 0: a load study).
+      const auto over_weight = r.find("mean_wing_vertical_force_over_weight");
+      const auto force = r.find("mean_wing_vertical_force[N]");
+      const std::string vertical =
+          over_weight != r.end() ? fmt::format("mean wing vertical force {:.3g} x weight", over_weight->second)
+          : force != r.end()     ? fmt::format("mean wing vertical force {:.4g} N (no weight: gravity 0)", force->second)
+                                 : std::string("no mean wing force (no time elapsed)");
+      spdlog::info("{}: after {:g} s the body is at x_b = {:.4g} m, z_b = {:.4g} m, pitch {:.3g} rad; {}", mc.name,
+                   mc.t_end, r.at("final_x_b[m]"), r.at("final_z_b[m]"), r.at("final_pitch_b[rad]"), vertical);
       spdlog::info("wrote {}/timeseries.csv, summary.json, case.yaml", dir);
     }
   });

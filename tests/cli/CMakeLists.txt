@@ -123,6 +123,11 @@ flapsim_cli_test(mav_run_writes_run_directory 0 [[^$]]
   --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]
   --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q '^t\[s\],x_b\[m\],y_b\[m\],z_b\[m\],roll_b\[rad\],pitch_b\[rad\],yaw_b\[rad\],phi_1\[rad\],theta_1\[rad\],phi_2\[rad\],theta_2\[rad\]']]
   -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set time.end=0.02s --quiet --out @TMP@/out)
+# Issue 13 defect 1: without gravity the run reports the force in N (it once ended in an internal error).
+flapsim_cli_test(mav_without_gravity_reports_the_vertical_force_in_newtons 0
+  [[mean wing vertical force -?[0-9.e+-]+ N \(no weight: gravity 0\)]]
+  --check [[grep -q '"status": "ok"' @TMP@/out/summary.json && grep -q 'mean_wing_vertical_force\[N\]' @TMP@/out/summary.json]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set gravity=0 --set time.end=0.02s --out @TMP@/out)
 flapsim_cli_test(mav_diverging_run_keeps_rows_and_failed_summary 1 [[non-finite|diverg]]
   --check [[grep -q '"status": "failed"' @TMP@/out/summary.json]]
   --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]

@@ -7,6 +7,7 @@
 
 #include "flapsim/config/mav_case.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/mav_run.hpp"
 #include "flapsim/mav/flight.hpp"
 #include "flapsim/mav/massless_wing.hpp"
 #include "flapsim/mav/time_averaged.hpp"
@@ -147,7 +148,7 @@ TEST(TimeAveraged, FreeFallWithoutAerodynamicsIsExact) {
 
 // With an immovable body the inner loop integrates exactly what the full model does, so its
 // period averages must equal the full model's period means.
-TEST(TimeAveraged, InnerLoopAveragesEqualTheFullModelsPeriodMeansOnAnImmovableBody) {
+TEST(TimeAveraged, InnerLoopAveragesAndDrivePowerEqualTheFullModelsPeriodMeansOnAnImmovableBody) {
   std::map<std::string, std::string> o = {{"gravity", "0"}, {"time.end", "0.05 s"},
                                           {"time.output_dt", "10 us"}};
   config::MavCase full = config::load_mav_case(kMav1, o);
@@ -169,15 +170,28 @@ TEST(TimeAveraged, InnerLoopAveragesEqualTheFullModelsPeriodMeansOnAnImmovableBo
   for (int period = 0; period < 5; ++period) {
     // Trapezoidal mean of the full model's lift (x0) and drag (z0) force of the right wing.
     Vec3 mean = Vec3::Zero();
+    double power = 0.0;  // and of the drive power Σ τ_i φ̇_i (issue 13: once one sample a period)
     for (int j = 0; j <= 1000; ++j) {
       const FlightSample& s = fs[static_cast<std::size_t>(period * 1000 + j)];
       ASSERT_NEAR(s.t, period * T + j * 1e-5, 1e-12);
-      mean += (j == 0 || j == 1000 ? 0.5 : 1.0) * s.total.f_wing_0[1] / 1000.0;
+      const double w = (j == 0 || j == 1000 ? 0.5 : 1.0) / 1000.0;
+      mean += w * s.total.f_wing_0[1];
+      power += w * (s.drive_torque[0] * s.qd[kPhi1] + s.drive_torque[1] * s.qd[kPhi2]);
     }
-    const Vec3 avg = as[static_cast<std::size_t>(period)].loads.loads.f_wing_0[1];
+    const FlightSample& a = as[static_cast<std::size_t>(period)];
+    const Vec3 avg = a.loads.loads.f_wing_0[1];
     EXPECT_LT((avg - mean).norm(), 1e-6 * mean.norm()) << "period " << period;
     EXPECT_GT(std::abs(mean.x()), 1e-5);  // N: lift of the order of the weight (~1 mN)
+    ASSERT_TRUE(a.mean_drive_power.has_value());
+    EXPECT_NEAR(*a.mean_drive_power, power, 1e-6 * std::abs(power)) << "period " << period;
+    EXPECT_GT(power, 1e-3);  // W: a few mW
   }
+  // The run summary's mean drive power: the time-averaged flight's equals the full one's.
+  io::FlightStatistics full_stats(full.model.vehicle), ta_stats(ta.model.vehicle);
+  for (const auto& s : fs) full_stats.add(s);
+  for (const auto& s : as) ta_stats.add(s);
+  const double p_full = full_stats.finish().at("mean_drive_power[W]");
+  EXPECT_NEAR(ta_stats.finish().at("mean_drive_power[W]"), p_full, 1e-6 * p_full);
 }
 
 // Runs the open-loop MAV I case (no gravity, body mass and inertia scaled) and returns samples
@@ -294,7 +308,7 @@ TEST(TimeAveraged, BodyLoadFormEqualsTheGeneralizedForcesOfTheLoads) {
 namespace flapsim::mav {
 namespace {
 
-TEST(MasslessWing, WingEquationRowEqualsTheRowOfTheTotalEquations) {
+TEST(MasslessWing, WingEquationRowsEqualTheRowsOfTheTotalEquations) {
   config::MavCase mc = config::load_mav_case(
       std::string(FLAPSIM_SOURCE_DIR) + "/cases/mav/mav2_underwater_test1.yaml");  // added mass, bending
   const FlightDynamics::State y = test_state(mc);
@@ -306,12 +320,13 @@ TEST(MasslessWing, WingEquationRowEqualsTheRowOfTheTotalEquations) {
   Mat10 M;
   Vec10 h;
   total_equations(mc.model, s, k, L, Vec10::Zero(), M, h);
-  for (int i = 0; i < 2; ++i) {
-    const WingRow row = wing_equation_row(mc.model, s, k, L, i);
-    const int r = pitch_index(i);
-    EXPECT_LT((row.M - M.row(r)).norm(), 1e-12 * M.row(r).norm());
-    EXPECT_NEAR(row.h, h[r], 1e-12 * std::abs(h[r]));
-  }
+  for (int i = 0; i < 2; ++i)
+    for (const WingCoordinate c : {WingCoordinate::pitch, WingCoordinate::flap}) {
+      const WingRow row = wing_equation_row(mc.model, s, k, L, i, c);
+      const int r = c == WingCoordinate::pitch ? pitch_index(i) : flap_index(i);
+      EXPECT_LT((row.M - M.row(r)).norm(), 1e-12 * M.row(r).norm()) << "wing " << i << " row " << r;
+      EXPECT_NEAR(row.h, h[r], 1e-12 * std::abs(h[r])) << "wing " << i << " row " << r;
+    }
 }
 
 }  // namespace

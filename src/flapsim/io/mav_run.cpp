@@ -76,7 +76,10 @@ void FlightStatistics::add(const FlightSample& s) {
   const double fx = s.total.f_wing_0[0].x() + s.total.f_wing_0[1].x();
   if (first_) t0_ = s.t;
   else {
-    work_ += 0.5 * (s.t - last_.t) * (power + prev_power_);
+    // The time-averaged model's samples carry the mean power over the step they start; the
+    // others are instantaneous (trapezoidal rule).
+    work_ += last_.mean_drive_power ? (s.t - last_.t) * *last_.mean_drive_power
+                                    : 0.5 * (s.t - last_.t) * (power + prev_power_);
     impulse_ += 0.5 * (s.t - last_.t) * (fx + prev_fx_);
   }
   first_ = false;

@@ -214,6 +214,9 @@ struct FlightSample {
   Momenta momenta;  ///< linear (F0) and angular about the F0 origin (F0)
   FlightLoads loads;    ///< as used by the equations (q̈ part in the added-mass matrix)
   ExternalLoads total;  ///< the loads with their q̈ part, for output
+  /// Time-averaged model: the drive power averaged over the outer step this sample starts
+  /// (its instantaneous power at t says nothing about the period's).
+  std::optional<double> mean_drive_power;
 };
 
 /// Fills the output attitude of a sample (first Euler set and its rates) from R_b and ω_b.

@@ -29,9 +29,10 @@ Vec10 single_wing_correction(const MavModel& m, const FullState& s, const Kinema
 }
 
 WingRow wing_equation_row(const FlightModel& fm, const FullState& s, const Kinematics& k,
-                          const FlightLoads& L, int i) {
+                          const FlightLoads& L, int i, WingCoordinate c) {
   const WingParams& w = fm.vehicle.wings[i];
-  const int r = pitch_index(i);
+  const bool pitch = c == WingCoordinate::pitch;
+  const int r = pitch ? pitch_index(i) : flap_index(i);
   const Vec3 jv = k.Jv_w[i].col(r), jw = k.Jw_w[i].col(r);
   const Vec3& om = k.omega_w[i];
   WingRow row;
@@ -39,9 +40,10 @@ WingRow wing_equation_row(const FlightModel& fm, const FullState& s, const Kinem
   row.M = w.mass * jv.transpose() * k.Jv_w[i] + (w.inertia * jw).transpose() * k.Jw_w[i];
   if (fm.coupling == AddedMassCoupling::kStrong) row.M += L.added_mass.row(r);  // (3.54)
   row.h = jv.dot(w.mass * k.a0_w[i]) + jw.dot(w.inertia * k.alpha0_w[i] + om.cross(w.inertia * om)) +
-          fm.vehicle.gravity * w.mass * jv.x() + w.hinge_stiffness * s.q[r] +  // (3.19), u = x0
-          wing::limit_torque(fm.bending, s.q[r], s.qd[r]) -                    // (3.59)
-          jw.dot(L.loads.tau_wing_i[i]);  // p of (3.20): the root force does no work on θ_i
+          fm.vehicle.gravity * w.mass * jv.x() -  // (3.19), u = x0
+          jw.dot(L.loads.tau_wing_i[i]);  // p of (3.20): the root force does no work on θ_i or φ_i
+  if (pitch)
+    row.h += w.hinge_stiffness * s.q[r] + wing::limit_torque(fm.bending, s.q[r], s.qd[r]);  // (3.19), (3.59)
   return row;
 }
 

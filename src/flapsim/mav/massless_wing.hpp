@@ -26,14 +26,16 @@ MavModel without_wing_inertia(const MavModel& m);
 /// other rows. Add it to h of the total equations.
 Vec10 single_wing_correction(const MavModel& m, const FullState& s, const Kinematics& k);
 
-/// Row θ_i of the total equations M_tot q̈ + h = 0 (total_equations), assembled from wing i's
-/// Jacobians alone (no other body has a θ_i column): the cheap form for the wing updates.
+/// Row θ_i (or φ_i) of the total equations M_tot q̈ + h = 0 (total_equations), assembled from
+/// wing i's Jacobians alone (no other body has a θ_i or φ_i column): the cheap form for the wing
+/// updates, and for the drive torque τ_i = M q̈ + h of the flap row (3.26).
 struct WingRow {
   Eigen::Matrix<double, 1, 10> M;
   double h = 0;
 };
+enum class WingCoordinate { pitch, flap };
 WingRow wing_equation_row(const FlightModel& fm, const FullState& s, const Kinematics& k,
-                          const FlightLoads& L, int i);
+                          const FlightLoads& L, int i, WingCoordinate c = WingCoordinate::pitch);
 
 /// Accelerations of the massless-wing model (3.38) with the wing update of `fm.wing_update`;
 /// `massless` is without_wing_inertia(fm.vehicle). Drive torques are those of the full flap rows

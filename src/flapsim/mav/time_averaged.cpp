@@ -60,12 +60,19 @@ Vec10 FrozenBodyWings::accelerations(double t, const State& w, const Load& L) co
   return accelerations(s, kinematics(model_.vehicle, s.q, s.qd, s.chart), L);
 }
 
-std::pair<FrozenBodyWings::Load, Vec10> FrozenBodyWings::evaluate(double t, const State& w,
-                                                                  bool report_rows) const {
+std::pair<FrozenBodyWings::Load, Vec10> FrozenBodyWings::evaluate(double t, const State& w, bool report_rows,
+                                                                  double* drive_power) const {
   const FullState s = full_state(t, w);
   const Kinematics k = kinematics(model_.vehicle, s.q, s.qd, s.chart);
   Load L = loads(t, s, k, report_rows);
   const Vec10 qdd = accelerations(s, k, L);
+  if (drive_power) {
+    *drive_power = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      const WingRow row = wing_equation_row(model_, s, k, L, i, WingCoordinate::flap);
+      *drive_power += (row.M.dot(qdd) + row.h) * s.qd[flap_index(i)];  // τ_i φ̇_i, (3.26)
+    }
+  }
   return {std::move(L), qdd};
 }
 
@@ -102,8 +109,10 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
   };
   for (int j = 0; j < steps; ++j) {
     const double t = t0 + j * h;
-    const auto [L, qdd] = wings.evaluate(t, w);
+    double power = 0.0;
+    const auto [L, qdd] = wings.evaluate(t, w, true, &power);
     add(t, with_wing_qdd(L, qdd), j == 0 ? 0.5 : 1.0);  // trapezoidal rule
+    avg.drive_power += (j == 0 ? 0.5 : 1.0) * power;
     // The step is written out (rather than integrate::rk4_step) to reuse the first stage's load
     // and accelerations, which the average needs anyway.
     using W = FrozenBodyWings::State;
@@ -131,9 +140,12 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
         throw SimulationError(fmt::format("the wing pitch became non-finite at t = {:.6g} s "
                                           "(inner loop of the time-averaged model)", t + h));
   }
-  const auto [L_end, qdd_end] = wings.evaluate(t0 + span, w);
+  double power_end = 0.0;
+  const auto [L_end, qdd_end] = wings.evaluate(t0 + span, w, true, &power_end);
   add(t0 + span, with_wing_qdd(L_end, qdd_end), 0.5);
+  avg.drive_power += 0.5 * power_end;
   const double s = 1.0 / steps;
+  avg.drive_power *= s;
   avg.force_0 *= s;
   avg.moment_b *= s;
   avg.added_mass *= s;
@@ -232,6 +244,7 @@ void simulate_time_averaged(const FlightModel& model, const Vec10& q0, const Vec
       s.momenta = momenta(model.vehicle, k, fs.q, fs.qd);
       s.loads = avg.loads;
       s.total = avg.loads.loads;  // period averages (their q̈ part is in ⟨M_a⟩)
+      s.mean_drive_power = avg.drive_power;
       const auto& ctrl = dyn.commander().controller();
       for (int i = 0; i < 2; ++i) {
         s.amplitude[i] = ctrl ? ctrl->amplitude(i) : 0.0;

@@ -37,8 +37,10 @@ class FrozenBodyWings {
   /// q̈ of the full state: body entries as given, flaps prescribed, wings from their rows.
   Vec10 accelerations(double t, const State& w, const Load& L) const;
   /// load() and accelerations() with one evaluation of the kinematics (report_rows: see
-  /// flight_loads; the stages that only advance the state do not need them).
-  std::pair<Load, Vec10> evaluate(double t, const State& w, bool report_rows = true) const;
+  /// flight_loads; the stages that only advance the state do not need them); with
+  /// `drive_power`, also Σ τ_i φ̇_i of the flap rows (3.26) for those accelerations.
+  std::pair<Load, Vec10> evaluate(double t, const State& w, bool report_rows = true,
+                                  double* drive_power = nullptr) const;
   const FlightModel& model() const { return model_; }
 
  private:
@@ -58,6 +60,7 @@ struct AveragedLoads {
   Vec3 moment_b = Vec3::Zero();  ///< ⟨τ_b + Σ r_r,i × R_b f_i + R_iᵀ τ_i⟩ about the CoM, F_b [N*m]
   Eigen::Matrix<double, 6, 6> added_mass = Eigen::Matrix<double, 6, 6>::Zero();  ///< ⟨M_a⟩ body block
   FlightLoads loads;             ///< every load averaged, for output
+  double drive_power = 0.0;      ///< ⟨Σ τ_i φ̇_i⟩ over the inner loop [W]
 };
 
 /// Runs one inner loop from t over `span` seconds with `steps` steps of `scheme`, starting from
