@@ -128,6 +128,12 @@ flapsim_cli_test(mav_without_gravity_reports_the_vertical_force_in_newtons 0
   [[mean wing vertical force -?[0-9.e+-]+ N \(no weight: gravity 0\)]]
   --check [[grep -q '"status": "ok"' @TMP@/out/summary.json && grep -q 'mean_wing_vertical_force\[N\]' @TMP@/out/summary.json]]
   -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set gravity=0 --set time.end=0.02s --out @TMP@/out)
+# Issue 13 defect 4: the attitude by the output columns' names (the vector is [yaw, pitch, roll]).
+flapsim_cli_test(mav_attitude_by_name_sets_the_pitch_column 0 [[^$]]
+  --check [[awk -F, 'NR==1 && $6 != "pitch_b[rad]" {exit 1} NR==2 {exit !($6 > 0.17453 && $6 < 0.17454 && $5 == 0)}' @TMP@/out/timeseries.csv]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set initial.pitch=10deg --set time.end=1ms --quiet --out @TMP@/out)
+flapsim_cli_test(mav_attitude_given_twice_is_refused 1 [[initial\.pitch: give the attitude either as 'attitude' or as roll, pitch, yaw]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --set initial.pitch=10deg "--set=initial.attitude=[0, 0, 0]" --out @TMP@/out)
 flapsim_cli_test(mav_diverging_run_keeps_rows_and_failed_summary 1 [[non-finite|diverg]]
   --check [[grep -q '"status": "failed"' @TMP@/out/summary.json]]
   --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]

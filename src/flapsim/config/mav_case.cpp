@@ -1,5 +1,7 @@
 #include "flapsim/config/mav_case.hpp"
 
+#include <array>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -209,6 +211,21 @@ MavCase load_mav_case(const std::string& file,
     mc.q0.segment<3>(kPhiB) = vec3(*init, "attitude", kAngle);  // [yaw φ_b, pitch θ_b, roll ψ_b]
     mc.qd0.segment<3>(kXb) = vec3(*init, "velocity", kSpeed);
     mc.qd0.segment<3>(kPhiB) = vec3(*init, "attitude_rate", kRate);
+    // The same angles by the names of the output columns (roll_b, pitch_b, yaw_b), which list
+    // them in the other order than the attitude vector (issue 13).
+    const std::array<std::pair<const char*, int>, 3> named = {{{"roll", kPsiB}, {"pitch", kThetaB}, {"yaw", kPhiB}}};
+    for (const auto& [name, index] : named) {
+      const std::string rate = std::string(name) + "_rate";
+      if (init->has(name)) {
+        if (init->has("attitude")) init->fail(name, "give the attitude either as 'attitude' or as roll, pitch, yaw");
+        mc.q0[index] = init->quantity(name, kAngle, Bounds::any());
+      }
+      if (init->has(rate)) {
+        if (init->has("attitude_rate"))
+          init->fail(rate, "give the attitude rate either as 'attitude_rate' or as roll_rate, pitch_rate, yaw_rate");
+        mc.qd0[index] = init->quantity(rate, kRate, Bounds::any());
+      }
+    }
     mc.q0[kTheta1] = mc.q0[kTheta2] = init->quantity_or("theta", kAngle, 0.0, Bounds::any());
     mc.qd0[kTheta1] = mc.qd0[kTheta2] = init->quantity_or("theta_dot", kRate, 0.0, Bounds::any());
     init->finish();
