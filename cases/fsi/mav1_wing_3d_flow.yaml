@@ -1,8 +1,10 @@
 # The flow of cases/fsi/mav1_wing_passive_3d.yaml: the MAV I wing block (generated from the wing
-# case's planform) in a background box wide enough for the whole 120-degree stroke, in air. The
+# case's planform) in a background box wide enough for the whole 120-degree stroke at the
+# passive wing's pitch, in air (the prescribed case's box, 6 mm deeper below the root: at
+# t = 7.5 ms, pitched 70 deg, the wing block's corner left it, and the run stopped there). The
 # wing block has no motion of its own: the coupled case places it at every step from the flap
 # angle and the pitch the hinge moment drives. Same mesh and solver settings as the prescribed
-# flapping case cases/cfd/mav1_wing_flapping_3d.yaml (84 834 cells).
+# flapping case cases/cfd/mav1_wing_flapping_3d.yaml (91 170 cells).
 # Frames: the case's axes are the wing axes as meshed (x toward the leading edge, which points
 # up: the stroke axis; y along the span, the pitch axis; z the stroke direction at mid-stroke).
 name: mav1_wing_3d_flow
@@ -16,7 +18,7 @@ solver:
 assembly: {method: search, interpolation: linear}
 blocks:
   background:
-    generate: {type: box, lo: [-12 mm, -8 mm, -24 mm], hi: [10 mm, 24 mm, 24 mm], cells: [22, 32, 48]}
+    generate: {type: box, lo: [-12 mm, -14 mm, -24 mm], hi: [10 mm, 24 mm, 24 mm], cells: [22, 38, 48]}
     boundaries:
       xmin: {type: pressure-outlet}
       xmax: {type: pressure-outlet}

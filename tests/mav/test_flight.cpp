@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "flapsim/config/mav_case.hpp"
@@ -181,6 +182,39 @@ TEST(Attitude, SingleEulerSetAgreesAwayFromTheSingularity) {
   for (std::size_t n = 0; n < euler.size(); ++n)
     if (std::abs(quat[n].q[kThetaB]) < 1.2) worst = std::max(worst, (attitude_of(euler[n]) - attitude_of(quat[n])).norm());
   EXPECT_LT(worst, 1e-8);
+}
+
+// The extrapolated-load RK4 (3.43) across dual-Euler chart switches (issue 13, defect 2): the
+// load samples hold M_a in the chart's coordinates, so samples from before a switch must not be
+// extrapolated after it. A tumbling underwater flight through |θ_b| = 45° (three axes) is the
+// same motion in one Euler set and in the dual set: with RK4 the two agree to 1.2e-10 rad;
+// with the stale samples extrapolated they differed by 9.1e-3 rad.
+TEST(Attitude, ExtrapolatedLoadsDoNotCrossAChartSwitch) {
+  const auto fly = [](const std::string& attitude, const std::string& integrator) {
+    const config::MavCase mc = config::load_mav_case(
+        kCases + "mav/mav2_underwater_test1.yaml",
+        {{"attitude", attitude}, {"time.integrator", integrator}, {"time.end", "0.05 s"},
+         {"initial.attitude", "[10 deg, 40 deg, 20 deg]"}, {"initial.attitude_rate", "[5 rad/s, 30 rad/s, 10 rad/s]"}});
+    std::vector<FlightSample> out;
+    simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps, [&](const FlightSample& s) { out.push_back(s); });
+    return out;
+  };
+  const auto one_set = fly("euler", "extrapolated-rk4"), dual = fly("dual-euler", "extrapolated-rk4");
+  const auto one_set_rk4 = fly("euler", "rk4");
+  ASSERT_EQ(one_set.size(), dual.size());
+  double charts = 0.0, extrapolation = 0.0, max_pitch = 0.0;
+  for (std::size_t n = 0; n < dual.size(); ++n) {
+    charts = std::max(charts, (attitude_of(one_set[n]) - attitude_of(dual[n])).norm());
+    extrapolation = std::max(extrapolation, (attitude_of(one_set[n]) - attitude_of(one_set_rk4[n])).norm());
+    max_pitch = std::max(max_pitch, std::abs(dual[n].q[kThetaB]));
+  }
+  std::printf("extrapolated RK4: one Euler set - dual set %.3g; extrapolated - plain RK4 %.3g (Frobenius of R_b)\n",
+              charts, extrapolation);
+  EXPECT_GT(max_pitch, 0.9);  // well past the 45° switch, and back
+  // After a switch the extrapolation restarts at low order for a few steps: the two charts then
+  // differ by about the extrapolation's own error, not by the stale samples' 9e-3.
+  EXPECT_LT(charts, 3.0 * extrapolation);
+  EXPECT_LT(charts, 2e-4);
 }
 
 TEST(Attitude, DualEulerSwitchReproducesEquations331To334) {

@@ -7,9 +7,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <concepts>
 #include <functional>
 
 #include "flapsim/core/error.hpp"
+
 #include "flapsim/integrate/extrapolated_rk4.hpp"
 #include "flapsim/integrate/schemes.hpp"
 
@@ -43,6 +45,13 @@ constexpr bool has_after_step = requires(System& s, double t, typename System::S
   s.after_step(t, y);
 };
 
+/// A system whose loads are expressed in coordinates that after_step() may change (a chart
+/// switch) counts the changes; load samples from before one must not be extrapolated after it.
+template <class System>
+constexpr bool has_load_epoch = requires(const System& s) {
+  { s.load_epoch() } -> std::convertible_to<long>;
+};
+
 }  // namespace detail
 
 /// Integrates `sys` from (t0, y0) to t_end. `observe(t, y)` gets t0 and every output time.
@@ -67,6 +76,8 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
     const long per_out = std::max(1L, std::lround(out_dt / s.dt));
     long step = 0;
     LoadHistory<typename System::Load> history{s.extrapolation_order, s.extrapolation_samples, {}, {}};
+    long epoch = 0;
+    if constexpr (detail::has_load_epoch<System>) epoch = sys.load_epoch();
     for (long k = 1; k <= n_out; ++k) {
       const double ta = t_at(k - 1), tb = t_at(k);
       // Whole output intervals take per_out equal steps; the tail interval as many as keep h <= dt.
@@ -79,6 +90,11 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
         else if (s.scheme == Scheme::kExtrapolatedRk4) extrapolated_rk4_step(sys, t, y, h, history);
         else rk4_step(sys, t, y, h);
         if constexpr (detail::has_after_step<System>) sys.after_step(t + h, y);
+        if constexpr (detail::has_load_epoch<System>) {
+          // The samples are in the old coordinates: the extrapolation (3.43) starts again, its
+          // order rising with the samples taken in the new ones.
+          if (sys.load_epoch() != epoch) history.clear(), epoch = sys.load_epoch();
+        }
         detail::check_finite(y, t + h);
         if (progress && (step & 1023) == 1023) progress(t + h);
       }

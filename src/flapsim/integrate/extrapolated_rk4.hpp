@@ -44,6 +44,10 @@ struct LoadHistory {
       loads.pop_front();
     }
   }
+  void clear() {
+    t.clear();
+    loads.clear();
+  }
   Load at(double tau) const {
     const Eigen::VectorXd w = extrapolation_weights(t, tau, order);
     Load out = w[0] * loads[0];

@@ -189,6 +189,7 @@ void FlightDynamics::after_step(double t, State& y) {
       y[11 + a] = Thd[a];
     }
     primed_ = !primed_;
+    ++switches_;
   }
   if (model_.coupling == AddedMassCoupling::kLagged) qdd_lag_ = accelerations(t, y, load(t, y)).qdd;
   if (commander_.active()) {

@@ -154,6 +154,8 @@ class FlightDynamics {
   const FlapCommander& commander() const { return commander_; }
   /// True while the primed (second) Euler set is in use.
   bool primed() const { return primed_; }
+  /// Chart switches so far: the loads' generalized rows (M_a) are in the chart's coordinates.
+  long load_epoch() const { return switches_; }
 
   /// Accelerations and drive torques at (t, y) for a load.
   PrescribedFlapAccel accelerations(double t, const State& y, const Load& load) const;
@@ -168,6 +170,7 @@ class FlightDynamics {
   FlapCommander commander_;
   Vec10 qdd_lag_ = Vec10::Zero();
   bool primed_ = false;
+  long switches_ = 0;
 };
 
 /// The same flight with a unit-quaternion body attitude (3.36), (3.37): state
