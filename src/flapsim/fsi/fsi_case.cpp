@@ -108,6 +108,86 @@ CouplingSettings parse_coupling(const Node& n) {
   return c;
 }
 
+// The time span and step (`time:`); returns the start time.
+double parse_time(const Node& time, FsiCase& fc) {
+  if (time.has("end") == time.has("cycles")) time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
+  // A start at a stroke reversal (φ̇ = 0) spares the flow the impulsive start at full stroke
+  // speed that φ = A sin ωt from t = 0 would be.
+  const double start = time.quantity_or("start", kTime, 0.0, Bounds::non_negative());
+  if (time.has("cycles")) {
+    if (!(fc.frequency > 0.0)) time.fail("cycles", "the case has no periodic flapping or pitch profile; give 'end'");
+    fc.end_time = start + time.quantity("cycles", kOne, Bounds::positive()) / fc.frequency;
+  } else {
+    fc.end_time = time.quantity("end", kTime, Bounds::positive());
+    if (!(fc.end_time > start)) time.fail("end", "must be after 'start'");
+  }
+  if (time.has("steps_per_cycle")) {
+    if (!(fc.frequency > 0.0)) time.fail("steps_per_cycle", "the case has no periodic profile; give 'step'");
+    if (time.has("step")) time.fail("step", "give either 'step' or 'steps_per_cycle'");
+    fc.time_step = 1.0 / (fc.frequency * time.integer_or("steps_per_cycle", 200, 4, 1000000));
+  } else {
+    fc.time_step = time.quantity("step", kTime, Bounds::positive());
+  }
+  if (fc.time_step > fc.end_time - start) time.fail("step", "the time step is longer than the run");
+  time.finish();
+  return start;
+}
+
+// Loads the flow case on this case's clock and checks the body's block and patches in it.
+void attach_flow(const Node& flow, const std::string& flow_file, const std::vector<std::string>& patches,
+                 std::map<std::string, std::string> flow_overrides, double start, FsiCase& fc) {
+  // A steady flow case has no clock to run on (refused before its time keys are set).
+  {
+    const YAML::Node peek = config::load_yaml(flow_file, flow_overrides);
+    if (peek["time"] && peek["time"]["scheme"] && peek["time"]["scheme"].as<std::string>() == "steady")
+      throw ConfigError(fmt::format("{}: {} is a steady flow case; a coupled run needs time.scheme euler or bdf2",
+                                    flow.where("case"), flow_file));
+  }
+  // The flow case runs on this case's clock.
+  flow_overrides["time.step"] = fmt::format("{:.17g} s", fc.time_step);
+  flow_overrides["time.end"] = fmt::format("{:.17g} s", fc.end_time);
+  flow_overrides["time.start"] = fmt::format("{:.17g} s", start);
+  try {
+    fc.flow = cfd::load_flow_case(flow_file, flow_overrides);
+  } catch (const Error& e) {
+    throw ConfigError(fmt::format("{}: {}", flow.where("case"), e.what()));
+  }
+  const cfd::OversetBlockInput* wing = nullptr;
+  for (const auto& b : fc.flow.blocks)
+    if (b.name == fc.wing_block) wing = &b;
+  if (!wing) throw ConfigError(fmt::format("{}: the flow case has no block '{}'", flow.where("block"), fc.wing_block));
+  if (!wing->motion.is_static() || wing->deformation)
+    throw ConfigError(fmt::format("{}: block '{}' has a motion of its own in {}; the coupling moves it (remove "
+                                  "its 'motion')", flow.where("block"), fc.wing_block, flow_file));
+  if (wing->mesh.dimension() != (fc.wing ? 3 : 2))
+    throw ConfigError(fmt::format("{}: block '{}' is {}D; {}", flow.where("block"), fc.wing_block,
+                                  wing->mesh.dimension(),
+                                  fc.wing ? "a 3D wing ('wing:') needs a 3D flow" : "a pitching section needs a 2D flow "
+                                                                                     "(3D wings: 'wing:')"));
+  for (const auto& p : patches) {
+    bool found = false;
+    for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;
+    if (!found) throw ConfigError(fmt::format("{}: block '{}' has no patch '{}'", flow.where("patches"), fc.wing_block, p));
+    fc.wing_parts.push_back(cfd::mesh::union_patch_name(fc.wing_block, p));
+  }
+}
+
+// `qs:` of a section case: the wing tier's QS model on the section.
+SectionQs parse_section_qs(const Node& n, const std::string& base, double density) {
+  // The wing tier's QS model on the section: a preset and coefficient overrides as in wing
+  // cases, the section's chord and pitch-axis position, the fluid of the flow case.
+  aero::QsModel model;
+  model.density = density;
+  if (n.has("preset")) model.coefficients = config::parse_qs_preset(n, "preset", base).coefficients;
+  config::parse_coefficients(n, model.coefficients);
+  const double chord = n.quantity("chord", kLength, Bounds::positive());
+  const double hinge_from_le = n.quantity_or("hinge_from_le", kLength, 0.0, Bounds::closed(0.0, chord));
+  const Vec3 le = vec2(n.vector_or("leading_edge", kOne, 2, {0.0, 1.0}));
+  if (!(le.norm() > 0.0)) n.fail("leading_edge", "must not be zero");
+  n.finish();
+  return make_section_qs(model, chord, hinge_from_le, le);
+}
+
 }  // namespace
 
 FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::string>& overrides) {
@@ -149,27 +229,7 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   if (auto c = root.optional_child("coupling")) fc.coupling = parse_coupling(*c);
   else fc.resolved.values["coupling"] = {{"scheme", "staggered"}};
 
-  const Node time = root.child("time");
-  if (time.has("end") == time.has("cycles")) time.fail("end", "give exactly one of 'end' (a time) and 'cycles'");
-  // A start at a stroke reversal (φ̇ = 0) spares the flow the impulsive start at full stroke
-  // speed that φ = A sin ωt from t = 0 would be.
-  const double start = time.quantity_or("start", kTime, 0.0, Bounds::non_negative());
-  if (time.has("cycles")) {
-    if (!(fc.frequency > 0.0)) time.fail("cycles", "the case has no periodic flapping or pitch profile; give 'end'");
-    fc.end_time = start + time.quantity("cycles", kOne, Bounds::positive()) / fc.frequency;
-  } else {
-    fc.end_time = time.quantity("end", kTime, Bounds::positive());
-    if (!(fc.end_time > start)) time.fail("end", "must be after 'start'");
-  }
-  if (time.has("steps_per_cycle")) {
-    if (!(fc.frequency > 0.0)) time.fail("steps_per_cycle", "the case has no periodic profile; give 'step'");
-    if (time.has("step")) time.fail("step", "give either 'step' or 'steps_per_cycle'");
-    fc.time_step = 1.0 / (fc.frequency * time.integer_or("steps_per_cycle", 200, 4, 1000000));
-  } else {
-    fc.time_step = time.quantity("step", kTime, Bounds::positive());
-  }
-  if (fc.time_step > fc.end_time - start) time.fail("step", "the time step is longer than the run");
-  time.finish();
+  const double start = parse_time(root.child("time"), fc);
   if (auto av = root.optional_child("averaging")) {
     fc.skip_cycles = av->quantity_or("skip_cycles", kOne, fc.skip_cycles, Bounds::non_negative());
     av->finish();
@@ -187,57 +247,8 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
   flow.finish();
   root.finish();
 
-  // A steady flow case has no clock to run on (refused before its time keys are set).
-  {
-    const YAML::Node peek = config::load_yaml(flow_file, flow_overrides);
-    if (peek["time"] && peek["time"]["scheme"] && peek["time"]["scheme"].as<std::string>() == "steady")
-      throw ConfigError(fmt::format("{}: {} is a steady flow case; a coupled run needs time.scheme euler or bdf2",
-                                    flow.where("case"), flow_file));
-  }
-  // The flow case runs on this case's clock.
-  flow_overrides["time.step"] = fmt::format("{:.17g} s", fc.time_step);
-  flow_overrides["time.end"] = fmt::format("{:.17g} s", fc.end_time);
-  flow_overrides["time.start"] = fmt::format("{:.17g} s", start);
-  try {
-    fc.flow = cfd::load_flow_case(flow_file, flow_overrides);
-  } catch (const Error& e) {
-    throw ConfigError(fmt::format("{}: {}", flow.where("case"), e.what()));
-  }
-  const cfd::OversetBlockInput* wing = nullptr;
-  for (const auto& b : fc.flow.blocks)
-    if (b.name == fc.wing_block) wing = &b;
-  if (!wing) throw ConfigError(fmt::format("{}: the flow case has no block '{}'", flow.where("block"), fc.wing_block));
-  if (!wing->motion.is_static() || wing->deformation)
-    throw ConfigError(fmt::format("{}: block '{}' has a motion of its own in {}; the section moves it (remove "
-                                  "its 'motion')", flow.where("block"), fc.wing_block, flow_file));
-  if (wing->mesh.dimension() != (fc.wing ? 3 : 2))
-    throw ConfigError(fmt::format("{}: block '{}' is {}D; {}", flow.where("block"), fc.wing_block,
-                                  wing->mesh.dimension(),
-                                  fc.wing ? "a 3D wing ('wing:') needs a 3D flow" : "a pitching section needs a 2D flow "
-                                                                                     "(3D wings: 'wing:')"));
-  for (const auto& p : patches) {
-    bool found = false;
-    for (const auto& mp : wing->mesh.patches()) found = found || mp.name == p;
-    if (!found) throw ConfigError(fmt::format("{}: block '{}' has no patch '{}'", flow.where("patches"), fc.wing_block, p));
-    fc.wing_parts.push_back(cfd::mesh::union_patch_name(fc.wing_block, p));
-  }
-  if (qs_node) {
-    // The wing tier's QS model on the section: a preset and coefficient overrides as in wing
-    // cases, the section's chord and pitch-axis position, the fluid of the flow case.
-    aero::QsModel model;
-    model.density = fc.flow.model.fluid.density;
-    if (qs_node->has("preset")) {
-      model.coefficients =
-          config::parse_qs_preset(*qs_node, "preset", fs::path(file).parent_path().string()).coefficients;
-    }
-    config::parse_coefficients(*qs_node, model.coefficients);
-    const double chord = qs_node->quantity("chord", kLength, Bounds::positive());
-    const double hinge_from_le = qs_node->quantity_or("hinge_from_le", kLength, 0.0, Bounds::closed(0.0, chord));
-    const Vec3 le = vec2(qs_node->vector_or("leading_edge", kOne, 2, {0.0, 1.0}));
-    if (!(le.norm() > 0.0)) qs_node->fail("leading_edge", "must not be zero");
-    qs_node->finish();
-    fc.qs = make_section_qs(model, chord, hinge_from_le, le);
-  }
+  attach_flow(flow, flow_file, patches, flow_overrides, start, fc);
+  if (qs_node) fc.qs = parse_section_qs(*qs_node, base, fc.flow.model.fluid.density);
   fc.resolved.values["flow"]["resolved"] = fc.flow.resolved.values;
   fc.resolved.values["derived"] = {{"time_step[s]", fc.time_step}, {"end_time[s]", fc.end_time},
                                    {"frequency[Hz]", fc.frequency}};
