@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -37,38 +38,54 @@ std::string case_path(const std::string& name) {
   return std::string(FLAPSIM_SOURCE_DIR) + "/cases/wing/" + name;
 }
 
-TEST(WingValidation, PassiveP4MeanLiftWithinTwentyPercentOfReportedCfdAndQs) {
+// Each test asserts what the code achieves (to 0.5 %: a change of the QS model, the planform or
+// the integration moves it) and prints the difference to the dissertation's number; the
+// differences are explained in docs/theory/wing.md ("Against the dissertation's numbers").
+
+TEST(WingValidation, PassiveP4MeanLiftIs73_7mgAgainstTheReported63_5CfdAnd64_1Qs) {
   const auto ref = reference();
   const config::WingCase wc = config::load_wing_case(case_path("mav1_passive_p4.yaml"));
   const wing::WingResults r = wing::simulate(wc.model, wc.run, nullptr);
-  const double lift_mg = r.values.at("mean_lift[mg]");
-  EXPECT_NEAR(lift_mg, ref.at("r4_mean_lift_cfd_mg"), 0.2 * ref.at("r4_mean_lift_cfd_mg"));
+  const double lift_mg = r.values.at("mean_lift[mg]"), amplitude = r.values.at("pitch_amplitude[rad]");
+  std::printf("P4 passive wing: %.2f mg (%+.1f %% of the reported CFD %.1f mg, %+.1f %% of its QS %.1f mg), pitch "
+              "amplitude %.4f rad\n",
+              lift_mg, 100 * (lift_mg / ref.at("r4_mean_lift_cfd_mg") - 1), ref.at("r4_mean_lift_cfd_mg"),
+              100 * (lift_mg / ref.at("r4_mean_lift_qs_mg") - 1), ref.at("r4_mean_lift_qs_mg"), amplitude);
+  EXPECT_NEAR(lift_mg, 73.73, 0.005 * 73.73);
+  EXPECT_NEAR(amplitude, 1.3071, 0.005 * 1.3071);
+  // The dissertation's own agreement band, kept as the outer bound.
   EXPECT_NEAR(lift_mg, ref.at("r4_mean_lift_qs_mg"), 0.2 * ref.at("r4_mean_lift_qs_mg"));
-  // LE-leading passive pitch of large amplitude (the dissertation's plots reach ±2 rad scale).
-  EXPECT_GT(r.values.at("pitch_amplitude[rad]"), 0.9);
-  EXPECT_LT(r.values.at("pitch_amplitude[rad]"), 1.6);
 }
 
-TEST(WingValidation, BenchmarkWingMeanLiftWithinFifteenPercentOfMeasurement) {
+TEST(WingValidation, BenchmarkWingMeanLiftIs64_9mgAgainstTheMeasured71_6) {
   // Sec. 2.3.1: measured 71.6 mg, CFD-integrated 69.1 mg. The case replaces the measured
   // (non-sinusoidal) flap profile and the drawn planform by approximations (see the case file).
   const auto ref = reference();
   const config::WingCase wc = config::load_wing_case(case_path("whitney_wood_benchmark.yaml"));
   const wing::WingResults r = wing::simulate(wc.model, wc.run, nullptr);
-  EXPECT_NEAR(r.values.at("mean_lift[mg]"), ref.at("r1_mean_lift_measured_mg"),
-              0.15 * ref.at("r1_mean_lift_measured_mg"));
+  const double lift_mg = r.values.at("mean_lift[mg]");
+  std::printf("benchmark wing: %.2f mg (%+.1f %% of the measured %.1f mg, %+.1f %% of the CFD-integrated %.1f mg)\n",
+              lift_mg, 100 * (lift_mg / ref.at("r1_mean_lift_measured_mg") - 1), ref.at("r1_mean_lift_measured_mg"),
+              100 * (lift_mg / ref.at("r1_mean_lift_simulated_mg") - 1), ref.at("r1_mean_lift_simulated_mg"));
+  EXPECT_NEAR(lift_mg, 64.88, 0.005 * 64.88);
+  EXPECT_NEAR(lift_mg, ref.at("r1_mean_lift_measured_mg"), 0.15 * ref.at("r1_mean_lift_measured_mg"));
 }
 
-TEST(WingValidation, AddedPitchInertiaMatchesReportedMagnitudesInAirAndWater) {
+TEST(WingValidation, AddedPitchInertiaIs609And0_73AgainstTheReportedAbout640And0_8) {
   const auto ref = reference();
   config::WingCase wc = config::load_wing_case(case_path("underwater_13hz.yaml"));
   const double j_water = wc.model.added_inertia_value() * 1e12;  // mg*mm^2
   aero::QsModel air = wc.model.qs;
   air.density = constants::rho_air;
   const double j_air = aero::added_pitch_inertia(wc.model.elements, air) * 1e12;
-  EXPECT_NEAR(j_water, ref.at("r6_added_pitch_inertia_water"),
-              0.25 * ref.at("r6_added_pitch_inertia_water"));
-  EXPECT_NEAR(j_air, ref.at("r6_added_pitch_inertia_air"), 0.25 * ref.at("r6_added_pitch_inertia_air"));
+  std::printf("added pitch inertia: water %.1f mg*mm^2 (%+.1f %% of about %.0f), air %.4f (%+.1f %% of about %.1f)\n",
+              j_water, 100 * (j_water / ref.at("r6_added_pitch_inertia_water") - 1), ref.at("r6_added_pitch_inertia_water"),
+              j_air, 100 * (j_air / ref.at("r6_added_pitch_inertia_air") - 1), ref.at("r6_added_pitch_inertia_air"));
+  EXPECT_NEAR(j_water, 608.9, 0.005 * 608.9);
+  EXPECT_NEAR(j_air, 0.7307, 0.005 * 0.7307);
+  // The ratio is the density ratio (Eq. 2.24 is linear in ρ): an independent check of both.
+  EXPECT_NEAR(j_water / j_air, wc.model.qs.density / constants::rho_air, 1e-9 * j_water / j_air);
+  EXPECT_NEAR(j_water, ref.at("r6_added_pitch_inertia_water"), 0.25 * ref.at("r6_added_pitch_inertia_water"));
 }
 
 TEST(WingValidation, SofterHingeGivesLargerPitchAmplitudeAsInTable22Study) {
