@@ -36,13 +36,19 @@ double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 
 TEST(QsWing, RectangularWingEachComponentEqualsClosedFormSpanIntegrals) {
   const Planform p = Planform::analytic(Planform::Shape::kRectangle, R, c, dh);
   const BladeElements e = make_blade_elements(p, 4000);
-  const QsModel m = model_p2();
+  QsModel m = model_p2();
+  // Every centre-of-pressure law (Eqs. 2.20, 2.21, quarter chord, linear), each evaluated by
+  // the closed form on its own.
+  for (const CopModel cop : {CopModel::kQuarterChord, CopModel::kClassic, CopModel::kRevised, CopModel::kLinear})
   for (double theta : {-1.0, -0.4, 0.3, 1.2}) {
+    m.coefficients.cop = cop;
+    m.coefficients.cop_offset = 0.18;
+    m.coefficients.cop_slope = 0.55;
     const WingMotion w = hover_motion(theta);
     const QsLoads exact = rectangular_wing_loads(R, c, dh, m, w);
     const QsLoads num = qs_loads_elementwise(e, m, w);
     for (int k = 0; k < kComponents; ++k) {
-      SCOPED_TRACE(kComponentNames[k]);
+      SCOPED_TRACE(std::string(kComponentNames[k]) + " cop law " + std::to_string(static_cast<int>(cop)));
       // Midpoint rule: O(1/N²) error in the r² and r³ moments.
       EXPECT_LT(rel(num.force[k], exact.force[k]), 1e-7);
       EXPECT_LT(rel(num.moment_w[k].x(), exact.moment_w[k].x()), 1e-7);

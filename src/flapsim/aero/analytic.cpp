@@ -16,9 +16,17 @@ QsLoads rectangular_wing_loads(double R, double c, double dh, const QsModel& m,
   const double wy = om.y();
   const double ux = -om.z(), uz = om.x(), U = std::hypot(ux, uz);  // |v_n| = r U
   const double ca = ux / U, sa = std::abs(uz) / U, alpha = std::atan2(sa, ca);
-  const LiftDrag ld = lift_drag_coefficients(k, ca, sa);
-  const double CN = ld.CL * ca + ld.CD * sa;
-  const double xcp = centre_of_pressure(k, alpha);
+  // The coefficient laws written again from the spec in another form, not the library's
+  // lift_drag_coefficients / centre_of_pressure: Eq. (2.16b) as C_D0 + (C_Dmax - C_D0) sin²α,
+  // Eq. (2.17) with sin 2α from α itself, and the CoP laws (2.20), (2.21) per model.
+  const double CL = std::sin(2 * alpha) * (k.CL1 + k.CL2 * std::cos(alpha) + k.CL3 * std::sin(alpha));
+  const double CD = k.CD0 + (k.CD_max - k.CD0) * std::pow(std::sin(alpha), 2);
+  const double CN = CL * std::cos(alpha) + CD * std::sin(alpha);
+  const double a_over_pi = std::abs(alpha) / pi;
+  const double xcp = k.cop == CopModel::kQuarterChord ? 0.25
+                     : k.cop == CopModel::kClassic    ? 0.05 + 0.82 * a_over_pi
+                     : k.cop == CopModel::kRevised    ? 0.25 + 0.4 * a_over_pi
+                                                      : k.cop_offset + k.cop_slope * a_over_pi;
   const double rot = k.rotational == RotationalForm::kSin2Alpha ? 2 * sa * ca : 1.0;
   const double xle = -dh, xte = c - dh, xd = c / 2 - dh;
   const auto abs_mom = [&](int p) {  // ∫ ξ^p |ξ| dξ over the chord

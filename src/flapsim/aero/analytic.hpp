@@ -2,6 +2,8 @@
 /// @file
 /// Closed-form QS loads of a rectangular wing with its root at rest: the span integrals of
 /// Eqs. (2.13), (2.19) done by hand (∫r² dr = R³/3, ...), for checking the blade-element sums.
+/// The coefficient laws (2.16), (2.17), (2.20), (2.21) are evaluated here independently of the
+/// library's, in other algebraic forms, so that the check covers them too.
 
 #include "flapsim/aero/qs_wing.hpp"
 
