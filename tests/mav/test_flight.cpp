@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <filesystem>
 
 #include "flapsim/config/mav_case.hpp"
@@ -340,6 +341,69 @@ TEST(MavCase, BadInputIsReportedWithTheKeyAndReason) {
   EXPECT_NE(mav_error({{"aero.wing.preset", "P99"}}).find("unknown QS preset"), std::string::npos);
   // The file and line are named for keys in the file.
   EXPECT_NE(mav_error({{"time.dt", "1 s"}}).find("time.dt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+// The body's Morison loads (3.50) and buoyancy (3.53) against closed forms (issue 13: terms
+// that had no independent check). Wings off, no induced flow, 4000 body elements: the element
+// sums are midpoint rules of the integrals below.
+struct BodyOnly {
+  config::MavCase mc = config::load_mav_case(kCases + "mav/mav2_underwater_test1.yaml");
+  FlightAero a;
+  BodyOnly() {
+    a = mc.model.aero;
+    a.wings_enabled = false;
+    a.body.induced.reset();
+    a.body.elements = 4000;
+  }
+  FlightLoads at(const Vec10& q, const Vec10& qd) const {
+    return flight_loads(mc.model.vehicle, a, kinematics(mc.model.vehicle, q, qd), qd, {&mc.model.flap, 13}, 0.0);
+  }
+};
+
+TEST(Flight, MorisonDragOfATranslatingBodyIsHalfRhoCdDLengthVSquared) {
+  const BodyOnly b;
+  const BodyAero& body = b.a.body;
+  Vec10 q = Vec10::Zero(), qd = Vec10::Zero();
+  qd[kZb] = 0.3;  // m/s along z0 = z_b at rest: normal to the body axis
+  const FlightLoads L = b.at(q, qd);
+  const double drag = 0.5 * b.a.density * body.C_d * body.diameter * body.length * 0.3 * 0.3;
+  const double buoyancy = b.a.buoyancy ? b.a.density * b.a.displaced_volume * b.mc.model.vehicle.gravity : 0.0;
+  EXPECT_NEAR(L.loads.f_body_0.z(), -drag, 1e-12 * drag);
+  EXPECT_NEAR(L.loads.f_body_0.x(), buoyancy, 1e-12 * buoyancy);  // (3.53): up, ρ V g
+  EXPECT_GT(buoyancy, 0.0);
+  EXPECT_NEAR(b.a.displaced_volume, std::numbers::pi / 4 * body.diameter * body.diameter * body.length,
+              1e-15);  // the default volume of the case: the cylinder
+  // The uniform drag acts at the body's mid-length, l_c - l_b/2 from the CoM along x_b: the
+  // moment about the CoM is that arm times the force (sign: l × F about y_b).
+  const double mid = body.head_to_com - 0.5 * body.length;
+  EXPECT_NEAR(L.loads.tau_body_b.y(), mid * drag, 1e-9 * std::abs(mid * drag) + 1e-18);
+}
+
+TEST(Flight, MorisonDragOfAPitchingBodyIsTheIntegralOfItsLocalNormalSpeed) {
+  const BodyOnly b;
+  const BodyAero& body = b.a.body;
+  Vec10 q = Vec10::Zero(), qd = Vec10::Zero();
+  const double w = 4.0;  // rad/s pitch rate, body at rest otherwise
+  qd[kThetaB] = w;
+  const FlightLoads L = b.at(q, qd);
+  const Kinematics k = kinematics(b.mc.model.vehicle, q, qd);
+  const double wy = k.omega_b.y();  // the body-axis rate this pitch rate is
+  ASSERT_GT(std::abs(wy), 0.9 * w);
+  // v_n(l) = -ω_y l on [-(l_b - l_c), l_c]: F = -½ρ C_d d ∫ |v_n| v_n dl, τ_y = -∫ l dF.
+  const double lo = -(body.length - body.head_to_com), hi = body.head_to_com;
+  const double k_d = 0.5 * b.a.density * body.C_d * body.diameter;
+  const auto int_l_abs_l = [](double x) { return x * x * std::abs(x) / 3.0; };  // ∫ l|l| dl
+  const double F = k_d * wy * std::abs(wy) * (int_l_abs_l(hi) - int_l_abs_l(lo));
+  const double tau = -k_d * wy * std::abs(wy) * (std::pow(std::abs(hi), 4) + std::pow(std::abs(lo), 4)) / 4.0;
+  EXPECT_NEAR(L.body_normal_force, F, 1e-6 * std::abs(F) + 1e-15);
+  EXPECT_NEAR(L.loads.tau_body_b.y(), tau, 1e-6 * std::abs(tau));
+  EXPECT_LT(tau * wy, 0.0);  // the drag resists the rotation
 }
 
 }  // namespace
