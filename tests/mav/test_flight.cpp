@@ -259,6 +259,36 @@ TEST(Control, PitchControllerConfinesPitchAndReducesDriftComparedWithOpenLoop) {
   EXPECT_GT(open_pitch, 0.5);
 }
 
+TEST(Control, IntegralTermSumsTheErrorOverTheSamplingPeriods) {
+  // (3.45): the I term acts on ∫ e dt, accumulated at each update as e(t_k) (t_k - t_{k-1}).
+  // A constant error gives the exact integral; a ramp e = r t the right-endpoint sum
+  // r T² n(n+1)/2, which differs from r t²/2 by r T t / 2 (issue 13: the I term had no check).
+  control::FlapControllerParams p;
+  p.amplitude = 1.0;
+  p.bias = 0.1;
+  p.frequency = 100;
+  p.sampling_period = 1e-3;
+  p.bias_gains[0].I << 0, 0, 0, 0, 3.0, 0;       // on θ_b
+  p.amplitude_gains[1].I << 0, 0, -2.0, 0, 0, 0;  // on z_b
+  control::FlapController c(p);
+  const control::Vec6 qd = control::Vec6::Zero();
+  control::Vec6 q = control::Vec6::Zero();
+  q[4] = 0.05;
+  for (int n = 0; n <= 20; ++n) {
+    ASSERT_TRUE(c.update(n * p.sampling_period, q, qd));
+    EXPECT_NEAR(c.bias(0), 0.1 + 3.0 * 0.05 * n * p.sampling_period, 1e-14) << n;
+    EXPECT_NEAR(c.amplitude(1), 1.0, 1e-15);
+  }
+  control::FlapController ramp(p);
+  const double r = 4.0, T = p.sampling_period;  // z_b error growing at r m/s
+  for (int n = 0; n <= 20; ++n) {
+    q = control::Vec6::Zero();
+    q[2] = r * n * T;
+    ASSERT_TRUE(ramp.update(n * T, q, qd));
+    EXPECT_NEAR(ramp.amplitude(1), 1.0 - 2.0 * r * T * T * n * (n + 1) / 2.0, 1e-14) << n;
+  }
+}
+
 TEST(Control, CommandIsSmoothAcrossUpdatesAndFollowsThePidLaw) {
   control::FlapControllerParams p;
   p.amplitude = 1.0;
