@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,25 @@ TEST(Profile, SinusoidWithBiasAndPhase) {
   EXPECT_NEAR(s.value, 0.1 + pi / 3 * std::sin(2 * pi * 100 * 1.3e-3 + 0.4), 1e-15);
   EXPECT_DOUBLE_EQ(p.frequency(), 100.0);
   for (double t : {0.0, 1e-3, 7.7e-3}) expect_derivatives_match_fd(p, t, 1e-6);
+}
+
+TEST(Profile, DriftingBiasRisesLinearlyUntilTcThenHolds) {
+  // Eqs. (3.57), (3.58): φ̂ = Φ0 sin 2πft + β0(t), β0 = a0 t + b0 up to t_c, a0 t_c + b0 after
+  // (issue 13: the drifting bias had no check of its own).
+  const double A = 0.9, f = 13.0, a0 = -0.25, b0 = 0.05, tc = 0.1;
+  const Profile p(Sinusoid{A, f, 0.0, b0, a0, tc});
+  const auto expected = [&](double t) { return A * std::sin(2 * pi * f * t) + b0 + a0 * std::min(t, tc); };
+  for (double t : {0.0, 0.031, 0.0999, 0.1, 0.1001, 0.37, 2.0}) EXPECT_NEAR(p.evaluate(t).value, expected(t), 1e-15) << t;
+  // Before t_c the rate carries a0; after it, only the sinusoid's; the value is continuous at t_c.
+  EXPECT_NEAR(p.evaluate(0.05).rate, A * 2 * pi * f * std::cos(2 * pi * f * 0.05) + a0, 1e-12);
+  EXPECT_NEAR(p.evaluate(0.2).rate, A * 2 * pi * f * std::cos(2 * pi * f * 0.2), 1e-12);
+  EXPECT_NEAR(p.evaluate(tc - 1e-12).value, p.evaluate(tc + 1e-12).value, 1e-10);
+  for (double t : {0.02, 0.07, 0.15, 0.5}) expect_derivatives_match_fd(p, t, 1e-6);
+  // Its mean over a period after t_c is the held bias.
+  double mean = 0.0;
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) mean += p.evaluate(0.5 + k / (f * n)).value / n;
+  EXPECT_NEAR(mean, b0 + a0 * tc, 1e-12);
 }
 
 TEST(Profile, FourierSeriesDerivativesMatchFiniteDifferences) {
