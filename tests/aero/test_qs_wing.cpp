@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "flapsim/aero/analytic.hpp"
 #include "flapsim/aero/blade_elements.hpp"
@@ -109,6 +110,71 @@ TEST(QsWing, PureTranslationGivesNormalForceCoefficientTimesDynamicPressure) {
     EXPECT_EQ(L.force[kRot2], 0.0);
     EXPECT_EQ(L.force[kAdd], 0.0);
   }
+}
+
+// Eqs. (2.13)-(2.19) integrated along the span in the test, from the spec's formulas, for a
+// rectangle whose root moves while it flaps and pitches: the incident velocity then changes
+// magnitude and direction along the span (issue 13: root motion had no independent check).
+// Gauss-Legendre on [0, R] in 200 panels of 4 points.
+TEST(QsWing, LoadsWithRootMotionEqualAnIndependentSpanIntegration) {
+  QsModel m = model_p2();
+  m.coefficients.cop = CopModel::kRevised;
+  const QsCoefficients& k = m.coefficients;
+  const Planform p = Planform::analytic(Planform::Shape::kRectangle, R, c, dh);
+  const BladeElements e = make_blade_elements(p, 4000);
+  WingMotion w = hover_motion(-0.4);
+  w.v_root_w = {0.7, -0.3, -1.1};  // m/s: comparable to the flapping speed at mid-span
+  w.a_root_w = {2.0, 1.0, -40.0};
+  const double wx = w.omega_w.x(), wy = w.omega_w.y(), wz = w.omega_w.z();
+  const double xd = c / 2 - dh, xle = -dh, xte = c - dh;
+  const double gl_x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  const double gl_w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  double F[4] = {0, 0, 0, 0}, My[4] = {0, 0, 0, 0}, Mx = 0;
+  const int panels = 200;
+  for (int j = 0; j < panels; ++j)
+    for (int g = 0; g < 4; ++g) {
+      const double h = R / panels, r = (j + 0.5) * h + 0.5 * h * gl_x[g], dr = 0.5 * h * gl_w[g];
+      // [2.14] velocity of the pitch-axis point v_root + ω × [0, r, 0], spanwise part dropped.
+      const double vx = w.v_root_w.x() - wz * r, vz = w.v_root_w.z() + wx * r;
+      const double vn = std::hypot(vx, vz);
+      const double alpha = std::acos(vx / vn);  // [2.15]: the angle to e_x, in [0, π]
+      const double CL = k.CL1 * std::sin(2 * alpha) + k.CL2 * std::sin(2 * alpha) * std::cos(alpha) +
+                        k.CL3 * std::sin(2 * alpha) * std::sin(alpha);                 // [2.17]
+      const double CD = 0.5 * (k.CD_max + k.CD0) - 0.5 * (k.CD_max - k.CD0) * std::cos(2 * alpha);  // [2.16b]
+      const double CN = CL * std::cos(alpha) + CD * std::sin(alpha);
+      const double f_tr = -(vz > 0 ? 1.0 : -1.0) * CN * 0.5 * m.density * vn * vn * c * dr;  // [2.13a]
+      const double f_r1 = -k.C_rot * m.density * vn * wy * c * c * dr;                     // [2.13b]
+      const auto xi_int = [&](int pow_) {  // ∫ ξ^pow |ξ| dξ over the chord
+        return (std::pow(xte, pow_ + 1) * std::abs(xte) - std::pow(xle, pow_ + 1) * std::abs(xle)) / (pow_ + 2);
+      };
+      const double f_r2 = -0.5 * m.density * k.C_rd * wy * std::abs(wy) * xi_int(1) * dr;  // [2.13c]
+      // Normal acceleration of the section midpoint [-x_d, r, 0]: a_root + ω̇ × p + ω × (ω × p), z.
+      const Vec3 pt(-xd, r, 0.0);
+      const double a_n = (w.a_root_w + w.omega_dot_w.cross(pt) + w.omega_w.cross(w.omega_w.cross(pt))).z();
+      const double f_ad = -k.C_add * 0.25 * std::numbers::pi * m.density * c * c * dr * a_n;  // [2.13d]
+      const double xcp = 0.25 + 0.4 / std::numbers::pi * alpha;  // [2.21]
+      const double f[4] = {f_tr, f_r1, f_r2, f_ad};
+      const double arm[4] = {xcp * c - dh, k.x_rot * c - dh, 0.0, xd};  // [2.19b]
+      for (int q = 0; q < 4; ++q) {
+        F[q] += f[q];
+        My[q] += arm[q] * f[q];
+        Mx += k.C_nc * r * f[q];  // [2.19a]
+      }
+      My[2] += -0.5 * m.density * k.C_rd * wy * std::abs(wy) * xi_int(2) * dr;
+    }
+  const QsLoads L = qs_loads(e, m, w);
+  double mx = 0;
+  for (int q = 0; q < kComponents; ++q) {
+    SCOPED_TRACE(kComponentNames[q]);
+    EXPECT_LT(rel(L.force[q], F[q]), 1e-6);
+    EXPECT_LT(rel(L.moment_w[q].y(), My[q]), 1e-6);
+    mx += L.moment_w[q].x();
+  }
+  EXPECT_LT(rel(mx, Mx), 1e-6);
+  // Root motion is not a uniform shift here: the normal velocity changes sign along the span
+  // (the strips near the root meet the flow from the other side).
+  EXPECT_LT(w.v_root_w.z(), 0.0);
+  EXPECT_GT(w.v_root_w.z() + wx * R, 0.0);
 }
 
 TEST(QsWing, LiftAndDragCoefficientsMatchDickinsonForms) {
