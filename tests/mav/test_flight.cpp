@@ -438,3 +438,44 @@ TEST(Flight, MorisonDragOfAPitchingBodyIsTheIntegralOfItsLocalNormalSpeed) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+// The lumped corrections (3.49): v̂_r = α_v v_r and â_r = α_a a_r replace the root velocity and
+// acceleration in the wings' QS loads (issue 13: α_v, α_a with a moving root had no check).
+TEST(Flight, LumpedCorrectionsScaleTheRootVelocityAndTheRootAcceleration) {
+  const config::MavCase mc = config::load_mav_case(kCases + "mav/mav1_open_loop.yaml");
+  FlightAero a = mc.model.aero;
+  a.body.enabled = false;  // the wings' loads alone
+  Vec10 q = Vec10::Zero(), qd = Vec10::Zero();
+  q[kPhi1] = 0.3, q[kTheta1] = -0.5, q[kPhi2] = -0.3, q[kTheta2] = -0.5;
+  qd[kPhi1] = -500, qd[kPhi2] = 500, qd[kTheta1] = 200, qd[kTheta2] = 200;
+  const auto loads = [&](double alpha_v, double alpha_a, const Vec3& v_body) {
+    FlightAero b = a;
+    b.alpha_v = alpha_v, b.alpha_a = alpha_a;
+    Vec10 v = qd;
+    v.head<3>() = v_body;  // pure translation: the roots move with the body
+    return flight_loads(mc.model.vehicle, b, kinematics(mc.model.vehicle, q, v), v, {&mc.model.flap, 100}, 0.0);
+  };
+  const Vec3 V(0.4, 0.2, -0.6);
+  // α_v scales the root velocity: α_v = 2 at V is α_v = 1 at 2V; α_v = 0 at V is the body at rest.
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 f2 = loads(2.0, 1.0, V).loads.f_wing_0[i], f1 = loads(1.0, 1.0, 2 * V).loads.f_wing_0[i];
+    EXPECT_LT((f2 - f1).norm(), 1e-12 * f1.norm()) << "wing " << i;
+    const Vec3 f0 = loads(0.0, 1.0, V).loads.f_wing_0[i], rest = loads(1.0, 1.0, Vec3::Zero()).loads.f_wing_0[i];
+    EXPECT_LT((f0 - rest).norm(), 1e-12 * rest.norm()) << "wing " << i;
+    EXPECT_GT((loads(1.0, 1.0, V).loads.f_wing_0[i] - rest).norm(), 1e-3 * rest.norm());  // V matters
+  }
+  // α_a scales the root's part of the added mass: the columns of the body translation (the
+  // roots' acceleration) vanish with α_a = 0 and double with α_a = 2; the wings' own stay.
+  const Mat10 M1 = loads(1.0, 1.0, V).added_mass, M0 = loads(1.0, 0.0, V).added_mass,
+              M2 = loads(1.0, 2.0, V).added_mass;
+  EXPECT_GT(M1.leftCols<3>().norm(), 0.0);
+  EXPECT_LT(M0.leftCols<3>().norm(), 1e-14 * M1.norm());
+  EXPECT_LT((M2.leftCols<3>() - 2 * M1.leftCols<3>()).norm(), 1e-12 * M1.norm());
+  for (int c : {kTheta1, kTheta2}) EXPECT_GT(M0.col(c).norm(), 0.1 * M1.col(c).norm()) << c;
+}
+
+}  // namespace
+}  // namespace flapsim::mav
