@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -99,6 +101,52 @@ TEST(WingValidation, SofterHingeGivesLargerPitchAmplitudeAsInTable22Study) {
     EXPECT_LT(amp, prev_amp) << k;
     prev_amp = amp;
   }
+}
+
+TEST(WingValidation, Table22HingeStiffnessStudyAgreesAtTheSoftEndAndLosesTheCfdRiseBeyondIt) {
+  // Table 2.2 (tests/data/chang2019_table2_2.csv, CFD-integrated lift of the benchmark wing) and
+  // the QS P4 model of the case at the same points (issue 13). What both show: lift rises from
+  // k_h = 1 to 2 uN*m/rad at both frequencies, the 120 Hz column is the more sensitive, and at
+  // the softest hinge 120 Hz lifts less than 100 Hz. What QS does not: the table's lift keeps
+  // rising to k_h = 4, the QS lift peaks at 2 (100 Hz) and 3 (120 Hz) uN*m/rad
+  // (docs/theory/wing.md: the calibration gap issue 12 closes with CFD-calibrated presets).
+  std::ifstream in(std::string(FLAPSIM_TEST_DATA) + "/chang2019_table2_2.csv");
+  std::map<int, std::array<double, 2>> table;  // k_h -> lift [mg] at 100, 120 Hz
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string f[5];
+    for (auto& x : f) std::getline(ss, x, ',');
+    table[std::stoi(f[0])] = {std::stod(f[2]), std::stod(f[4])};
+  }
+  ASSERT_EQ(table.size(), 4U);
+  // What the code achieves (mg), k_h = 1..4 at 100 and 120 Hz.
+  const double achieved[4][2] = {{44.48, 21.15}, {67.27, 89.59}, {58.55, 96.44}, {47.84, 87.87}};
+  std::map<int, std::array<double, 2>> qs;
+  for (int k = 1; k <= 4; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const config::WingCase wc = config::load_wing_case(
+          case_path("hinge_stiffness_study.yaml"),
+          {{"hinge.stiffness", std::to_string(k) + " uN*m/rad"}, {"kinematics.flap.frequency", j == 0 ? "100 Hz" : "120 Hz"}});
+      qs[k][j] = wing::simulate(wc.model, wc.run, nullptr).values.at("mean_lift[mg]");
+      std::printf("k_h = %d uN*m/rad, %d Hz: QS %.2f mg, Table 2.2 %.1f mg (%+.1f %%)\n", k, j == 0 ? 100 : 120, qs[k][j],
+                  table[k][j], 100 * (qs[k][j] / table[k][j] - 1));
+      EXPECT_NEAR(qs[k][j], achieved[k - 1][j], 0.005 * achieved[k - 1][j]);
+    }
+  for (const auto* t : {&table, &qs}) {
+    const auto& m = *t;
+    for (int j = 0; j < 2; ++j) EXPECT_GT(m.at(2)[j], m.at(1)[j]);  // rising at the soft end
+    EXPECT_LT(m.at(1)[1], m.at(1)[0]);                              // 120 Hz lower at k_h = 1
+    const auto range = [&](int j) {
+      double lo = 1e300, hi = 0;
+      for (const auto& [k, v] : m) lo = std::min(lo, v[j]), hi = std::max(hi, v[j]);
+      return hi - lo;
+    };
+    EXPECT_GT(range(1), range(0));  // 120 Hz the more sensitive
+  }
+  for (int k = 2; k <= 4; ++k) EXPECT_GT(table[k][0], table[k - 1][0]);  // the table's CFD keeps rising
+  EXPECT_LT(qs[4][0], qs[2][0]);                                         // QS P4's falls: the gap
 }
 
 }  // namespace
