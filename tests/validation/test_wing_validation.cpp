@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "flapsim/aero/qs_wing.hpp"
 #include "flapsim/config/wing_case.hpp"
@@ -147,6 +148,72 @@ TEST(WingValidation, Table22HingeStiffnessStudyAgreesAtTheSoftEndAndLosesTheCfdR
   }
   for (int k = 2; k <= 4; ++k) EXPECT_GT(table[k][0], table[k - 1][0]);  // the table's CFD keeps rising
   EXPECT_LT(qs[4][0], qs[2][0]);                                         // QS P4's falls: the gap
+}
+
+// Extremes of a run's lift [mN], drag [mN] and pitching moment [uN*m] over 0-40 ms (the plotted
+// span of Sec. 2.3.3), from its samples.
+struct Extremes {
+  double lift_lo = 1e300, lift_hi = -1e300, drag = 0, moment = 0;
+};
+Extremes active_run(const std::string& file, const std::string& preset) {
+  const config::WingCase wc = config::load_wing_case(case_path(file), {{"aero.preset", preset}});
+  Extremes e;
+  wing::simulate(wc.model, wc.run, [&](const wing::WingSample& s) {
+    if (s.t > 0.04 + 1e-12) return;
+    e.lift_lo = std::min(e.lift_lo, 1e3 * s.lift), e.lift_hi = std::max(e.lift_hi, 1e3 * s.lift);
+    e.drag = std::max(e.drag, 1e3 * std::abs(s.drag));
+    e.moment = std::max(e.moment, 1e6 * std::abs(s.loads.moment_total().y()));
+  });
+  return e;
+}
+
+TEST(WingValidation, ActiveKinematicsP1ToP3ShowTheFindingsOfSec233) {
+  // Sec. 2.3.3 (spec/cases.md R3): phi = (pi/3) sin 2 pi f t, theta0 = 0.995 rad, dtheta = 0.5 pi
+  // and pi. Reported: the plotted ranges (lift 0..2 / -1..2 mN, drag +-2 / +-4 mN, moment +-1 /
+  // +-4 uN*m); P1 ~ P2 at 0.5 pi; P3 (classic CoP) under-predicts the moment at 0.5 pi.
+  const Extremes p1 = active_run("active_half_pi.yaml", "P1"), p2 = active_run("active_half_pi.yaml", "P2"),
+                 p3 = active_run("active_half_pi.yaml", "P3"), q2 = active_run("active_pi.yaml", "P2");
+  std::printf("0.5 pi: lift %.3f..%.3f mN (P2), drag %.3f mN, moment P1 %.3f P2 %.3f P3 %.3f uN*m; pi: lift %.3f..%.3f "
+              "mN, drag %.3f mN, moment %.3f uN*m\n",
+              p2.lift_lo, p2.lift_hi, p2.drag, p1.moment, p2.moment, p3.moment, q2.lift_lo, q2.lift_hi, q2.drag, q2.moment);
+  // Within the plotted ranges.
+  EXPECT_GT(p2.lift_lo, -0.1);
+  EXPECT_LT(p2.lift_hi, 2.0);
+  EXPECT_LT(p2.drag, 2.0);
+  EXPECT_LT(p2.moment, 1.0);
+  EXPECT_GT(q2.lift_lo, -1.0);
+  EXPECT_LT(q2.lift_hi, 2.0);
+  EXPECT_LT(q2.drag, 4.0);
+  EXPECT_LT(q2.moment, 4.0);
+  // Reported findings.
+  EXPECT_NEAR(p1.lift_hi, p2.lift_hi, 0.02 * p2.lift_hi);  // P1 ~ P2 at 0.5 pi (0.9 %)
+  EXPECT_LT(p3.moment, 0.9 * p2.moment);                   // P3 under-predicts the moment (-17 %)
+  // What the code achieves.
+  EXPECT_NEAR(p2.lift_hi, 1.337, 0.005 * 1.337);
+  EXPECT_NEAR(p2.moment, 0.764, 0.005 * 0.764);
+  EXPECT_NEAR(p3.moment, 0.636, 0.005 * 0.636);
+  EXPECT_NEAR(q2.drag, 3.456, 0.005 * 3.456);
+}
+
+TEST(WingValidation, UnderwaterWingSettlesToAPeriodicPitchOfAboutOneRadian) {
+  // Sec. 2.3.6 (R6): with the added-inertia form (2.25) the 13 Hz wing in water reaches a
+  // periodic pitch within the plotted +-1 rad scale; each cycle's extremes from the samples.
+  const config::WingCase wc = config::load_wing_case(case_path("underwater_13hz.yaml"));
+  const double T = 1.0 / 13.0;
+  std::vector<std::array<double, 2>> cycles(static_cast<std::size_t>(wc.run.t_end / T + 1e-9), {1e300, -1e300});
+  wing::simulate(wc.model, wc.run, [&](const wing::WingSample& s) {
+    const auto k = static_cast<std::size_t>(s.t / T);
+    if (k < cycles.size()) cycles[k] = {std::min(cycles[k][0], s.theta.value), std::max(cycles[k][1], s.theta.value)};
+  });
+  ASSERT_GE(cycles.size(), 5U);
+  const auto& last = cycles.back();
+  const auto& before = cycles[cycles.size() - 2];
+  std::printf("underwater: cycle 1 %.4f..%.4f rad, last %.4f..%.4f rad\n", cycles[0][0], cycles[0][1], last[0], last[1]);
+  EXPECT_NEAR(last[1], before[1], 1e-4);  // periodic (1e-6 measured from cycle 3 on)
+  EXPECT_NEAR(last[0], before[0], 1e-4);
+  EXPECT_NEAR(last[1], -last[0], 1e-4);   // symmetric about zero
+  EXPECT_NEAR(last[1], 1.0211, 0.005 * 1.0211);
+  EXPECT_GT(std::abs(cycles[0][1] - last[1]), 0.05);  // the first cycle is the transient
 }
 
 }  // namespace
