@@ -479,3 +479,50 @@ TEST(Flight, LumpedCorrectionsScaleTheRootVelocityAndTheRootAcceleration) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+// The wing-induced flow on the body (3.51)-(3.52), integrated along the body in the test from
+// the spec's formulas with the induced velocity's rate by finite differences in time (issue 13:
+// the induced flow had no independent check). Body at rest, flapping: the body's normal force is
+// the Morison force (3.50) of the induced flow alone.
+TEST(Flight, InducedFlowOnTheBodyEqualsAnIndependentIntegrationOf351And352) {
+  const config::MavCase mc = config::load_mav_case(kCases + "mav/mav1_open_loop.yaml");
+  FlightAero a = mc.model.aero;
+  a.wings_enabled = false;
+  a.body.elements = 20000;
+  ASSERT_TRUE(a.body.induced.has_value());
+  const auto& ind = *a.body.induced;
+  const BodyAero& b = a.body;
+  const MavModel& v = mc.model.vehicle;
+  const double f = mc.model.flap.frequency(), dt_phi = ind.phase_lag / (2 * std::numbers::pi * f);
+  for (double t : {0.0013, 0.0041, 0.0077}) {
+    Vec10 q = Vec10::Zero(), qd = Vec10::Zero();
+    const FlightLoads L = flight_loads(v, a, kinematics(v, q, qd), qd, {&mc.model.flap, f}, t);
+    // [3.51a] v_c(t) = φ̂'(t - Δt) r_c cos θ_c cos φ̂(t - Δt), its rate by central differences.
+    const auto v_c = [&](double s) {
+      const control::AngleSample p = mc.model.flap.evaluate(s - dt_phi);
+      return p.rate * ind.r_c * std::cos(ind.theta_c) * std::cos(p.value);
+    };
+    const double h = 1e-7, vc = v_c(t), vc_dot = (v_c(t + h) - v_c(t - h)) / (2 * h);
+    // [3.51b], [3.52] summed over the wings; Simpson's rule along the body axis.
+    const double lo = -(b.length - b.head_to_com), hi = b.head_to_com;
+    const int n = 20000;
+    double F = 0.0;
+    for (int j = 0; j <= n; ++j) {
+      const double l = lo + (hi - lo) * j / n, w = (j == 0 || j == n) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+      double decay = 0.0;
+      for (int i = 0; i < 2; ++i) decay += 1.0 - ind.c_loc * std::abs(l - v.wings[i].root_b.x()) / b.length;
+      const double v_n = -vc * decay, a_n = -vc_dot * decay;  // body at rest: the air's motion alone
+      const double dF = -(0.5 * a.density * b.C_d * std::abs(v_n) * v_n * b.diameter +
+                          0.25 * std::numbers::pi * a.density * b.C_a * a_n * b.diameter * b.diameter);
+      F += w * dF * (hi - lo) / (3.0 * n);
+    }
+    EXPECT_NEAR(L.body_normal_force, F, 1e-5 * std::abs(F)) << "t = " << t;
+    EXPECT_GT(std::abs(F), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace flapsim::mav
