@@ -287,6 +287,16 @@ flapsim_cli_test(fsi_wing_3d_writes_the_wing_tier_columns_and_its_plot 0 [[^$]] 
   --check [[head -1 @TMP@/run/timeseries.csv | grep -q '^t\[s\],phi\[rad\],theta\[rad\].*lift\[N\],drag\[N\],force_normal\[N\],tau_aero_pitch\[N\*m\].*tau_drive\[N\*m\].*power\[W\].*lift_total\[N\].*moment_z\[N\*m\].*qs_lift\[N\].*qs_tau_aero_pitch' && test $(wc -l < @TMP@/run/timeseries.csv) -eq 5 && head -1 @TMP@/run/residuals.csv | grep -q momentum_z && head -1 @TMP@/run/forces.csv | grep -q 'wing/wall_pressure_fz\[N\].*wing/wall_m_pitch' && grep -q '"status": "ok"' @TMP@/run/summary.json]]
   -- ${FLAPSIM} plot @TMP@/run)
 set_tests_properties(cli.fsi_wing_3d_writes_the_wing_tier_columns_and_its_plot PROPERTIES LABELS "cli;cfd_validation" TIMEOUT 600)
+# A wing whose motion leaves its background: the error names the time, the blocks and the point;
+# the steps before it stay on disk with a failed summary.
+flapsim_cli_test(fsi_wing_leaving_its_background_stops_naming_the_time_and_block 1
+  [[moving the blocks to t = 0\.0001 s: hole cutting: block 'wing' reaches outside block 'background']]
+  --check [[test $(wc -l < @TMP@/run/timeseries.csv) -eq 3 && grep -q '"status": "failed"' @TMP@/run/summary.json]]
+  -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run -q --set flow.blocks.wing.generate.cells_per_chord=3
+     --set flow.blocks.wing.generate.margin=5mm --set=flow.blocks.background.generate.lo=[-0.010,-0.008,-0.008]
+     --set=flow.blocks.background.generate.hi=[0.008,0.024,0.006] --set=flow.blocks.background.generate.cells=[18,32,14]
+     --set time.start=0s --set time.cycles=0.05)
+set_tests_properties(cli.fsi_wing_leaving_its_background_stops_naming_the_time_and_block PROPERTIES LABELS "cli;cfd_validation" TIMEOUT 600)
 flapsim_cli_test(fsi_wing_case_with_section_keys_is_refused 1 [[section: a 3D wing case \('wing:'\) takes its structure]]
   -- ${FLAPSIM} fsi ${FSI}/mav1_wing_passive_3d.yaml --out @TMP@/run "--set=section={inertia: 1}")
 flapsim_cli_test(fsi_wing_in_a_2d_flow_is_refused 1 [[flow\.block: block 'wing' is 2D. a 3D wing \('wing:'\) needs a 3D flow]]
