@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "flapsim/config/wing_case.hpp"
@@ -110,6 +112,17 @@ TEST_F(CsvRecorderTest, FlushPutsEveryRowOnDisk) {
   csv.write({1, 2});
   csv.write({3, 4});
   csv.flush();
+  EXPECT_EQ(slurp(file), "a,b\n1,2\n3,4\n");
+}
+
+TEST_F(CsvRecorderTest, ASlowWritersRowsReachTheDiskWithinASecond) {
+  // One row per flow step (seconds apart): each is on disk without waiting for 256 more (a CFD
+  // run once kept 167 steps in memory, lost had it been killed).
+  const fs::path file = dir_ / "t.csv";
+  CsvRecorder csv(file.string(), {"a", "b"});
+  csv.write({1, 2});
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  csv.write({3, 4});
   EXPECT_EQ(slurp(file), "a,b\n1,2\n3,4\n");
 }
 

@@ -46,10 +46,10 @@ void CsvRecorder::write(const std::vector<double>& row) {
   }
   buffer_.push_back('\n');
   ++rows_;
-  if ((rows_ & 255) == 0 || buffer_.size() > (1u << 20)) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_flush_ >= std::chrono::milliseconds(500) || buffer_.size() > (1u << 20)) flush();
-  }
+  // The clock on every row (tens of ns beside the microseconds of formatting it): a slow writer,
+  // one row a flow step, must reach the disk as often as a fast one.
+  if (buffer_.size() > (1u << 20) || std::chrono::steady_clock::now() - last_flush_ >= std::chrono::milliseconds(500))
+    flush();
 }
 
 void CsvRecorder::flush() {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Streams rows of numbers to a CSV file with a `name[unit]` header, flushing at least once a
-/// second so that a run that fails or is killed leaves what it computed on disk.
+/// Streams rows of numbers to a CSV file with a `name[unit]` header, flushing at the first row
+/// written half a second or more after the last flush (and at 1 MiB), so that a run that fails
+/// or is killed leaves what it computed on disk.
 
 #include <chrono>
 #include <cstdio>
