@@ -4,7 +4,8 @@
 # phi = 60 deg sin(2 pi 100 Hz t)) is cases/wing/mav1_passive_p4.yaml, whose QS set P4 is
 # evaluated along the CFD run's own motion beside the CFD loads. The dissertation's CFD of this
 # wing gives 63.5 mg mean lift over periods 3-10 (QS 64.1 mg); one cycle from rest, as shipped,
-# is the start-up transient (the first cycle: about 40 min on one core here). The run starts at
+# is the start-up transient (one cycle: about 28 min on one core here; the first two cycles give
+# 60.2 and 67.9 mg against QS 68.2 and 75.5 mg along the same motion, docs/theory/fsi.md). It starts at
 # the stroke reversal t = T/4 (phi_dot = 0): from t = 0 the wing would start impulsively at full
 # stroke speed, and the pressure impulses of those first steps, extrapolated by the staggered
 # scheme, made the hinge moment alternate in sign at 10x its QS value (docs/theory/fsi.md).
