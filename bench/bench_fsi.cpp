@@ -25,10 +25,10 @@ const std::string kCases = std::string(FLAPSIM_SOURCE_DIR) + "/cases/fsi/";
 
 void CoupledSection(benchmark::State& state, const std::string& file, std::map<std::string, std::string> o) {
   const FsiCase c = load_fsi_case(kCases + file, o);
-  const cfd::BlockPose pose{0, section_pose(c.section, c.flow.start_time, c.initial.theta)};
+  const cfd::BlockPose pose{c.wing_block_index, section_pose(c.section, c.flow.start_time, c.initial.theta)};
   cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&pose, 1));
   const SectionBody body(c.section);
-  PitchCoupling coupling(body, c.coupling, sim, 0, c.wing_parts, c.initial);
+  PitchCoupling coupling(body, c.coupling, sim, c.wing_block_index, c.wing_parts, c.initial);
   for (int k = 0; k < 20; ++k) coupling.step(c.time_step);
   double flow = 0.0, own = 0.0;
   long flow_steps = 0, steps = 0;

@@ -1,5 +1,6 @@
 // `flapsim fsi CASE.yaml`: a 2D wing section or the wing tier's 3D wing whose pitch is driven by
-// the flow's hinge moment (staggered or strongly coupled; issue 12). Progress on stderr; results in the run directory.
+// the flow's hinge moment (staggered or strongly coupled; issue 12). Progress on stderr; results
+// in the run directory.
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -32,9 +33,10 @@ void register_fsi(CLI::App& app) {
     if (!quiet) {
       long cells = 0;
       for (const auto& b : c.flow.blocks) cells += b.mesh.n_cells();
+      const char* scheme = c.coupling.scheme == fsi::CouplingScheme::strong ? "strong" : "staggered";
       spdlog::info("{}: {} in block '{}', {} cells, {} coupling, {:.4g} s in steps of {:.4g} s", c.name,
-                   c.wing ? "3D wing" : "section", c.wing_block, cells, c.coupling.scheme == fsi::CouplingScheme::strong ? "strong" : "staggered",
-                   c.end_time - c.flow.start_time, c.time_step);
+                   c.wing ? "3D wing" : "section", c.wing_block, cells, scheme, c.end_time - c.flow.start_time,
+                   c.time_step);
     }
     const auto s = fsi::io::run_fsi_case(c, dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";

@@ -22,9 +22,7 @@ struct History {
 
 // Runs a case's coupled section for `steps` steps (all of them if 0).
 History run(const FsiCase& c, long steps = 0) {
-  int block = 0;
-  for (std::size_t b = 0; b < c.flow.blocks.size(); ++b)
-    if (c.flow.blocks[b].name == c.wing_block) block = static_cast<int>(b);
+  const int block = c.wing_block_index;
   PitchState init = c.initial;
   if (c.section.pitch) init = {c.section.pitch->evaluate(0.0).value, c.section.pitch->evaluate(0.0).rate};
   const cfd::BlockPose pose{block, section_pose(c.section, c.flow.start_time, init.theta)};

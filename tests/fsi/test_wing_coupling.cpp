@@ -36,9 +36,7 @@ struct History {
 
 History run(const FsiCase& c, int steps) {
   const WingBody body(c.wing->model, c.placement);
-  int block = 0;
-  for (std::size_t b = 0; b < c.flow.blocks.size(); ++b)
-    if (c.flow.blocks[b].name == c.wing_block) block = static_cast<int>(b);
+  const int block = c.wing_block_index;
   const double t0 = c.flow.start_time;
   const cfd::BlockPose pose{block, body.pose(t0, c.initial.theta)};
   cfd::FlowSimulation sim(c.flow, {c.wing_block}, std::span<const cfd::BlockPose>(&pose, 1));

@@ -1,9 +1,8 @@
 #include "flapsim/config/mav_case.hpp"
 
-#include <array>
-
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <variant>

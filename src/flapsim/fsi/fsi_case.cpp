@@ -153,8 +153,11 @@ void attach_flow(const Node& flow, const std::string& flow_file, const std::vect
     throw ConfigError(fmt::format("{}: {}", flow.where("case"), e.what()));
   }
   const cfd::OversetBlockInput* wing = nullptr;
-  for (const auto& b : fc.flow.blocks)
-    if (b.name == fc.wing_block) wing = &b;
+  for (std::size_t b = 0; b < fc.flow.blocks.size(); ++b)
+    if (fc.flow.blocks[b].name == fc.wing_block) {
+      wing = &fc.flow.blocks[b];
+      fc.wing_block_index = static_cast<int>(b);
+    }
   if (!wing) throw ConfigError(fmt::format("{}: the flow case has no block '{}'", flow.where("block"), fc.wing_block));
   if (!wing->motion.is_static() || wing->deformation)
     throw ConfigError(fmt::format("{}: block '{}' has a motion of its own in {}; the coupling moves it (remove "

@@ -31,7 +31,8 @@ struct FsiCase {
   PitchState initial;
   CouplingSettings coupling;
   cfd::FlowCase flow;              ///< the flow case (its time step and end from this case)
-  std::string wing_block;          ///< the section's block of the flow case
+  std::string wing_block;          ///< the body's block of the flow case
+  int wing_block_index = -1;       ///< its index in flow.blocks
   std::vector<std::string> wing_parts;  ///< its patches (union names) carrying the loads
   double time_step = 0.0;          ///< [s]
   double end_time = 0.0;           ///< [s]

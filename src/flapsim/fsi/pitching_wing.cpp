@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "flapsim/cfd/block_motion.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::fsi {
@@ -30,7 +29,7 @@ cfd::FlappingMotion flapping_of(const wing::WingModel& m, const WingPlacement& p
 }  // namespace
 
 WingBody::WingBody(const wing::WingModel& model, const WingPlacement& placement)
-    : model_(without_aero(model)), placement_(placement), dynamics_(model_) {
+    : model_(without_aero(model)), placement_(placement), motion_(flapping_of(model_, placement)), dynamics_(model_) {
   const Vec3& s = placement.stroke_axis;
   const Vec3& h = placement.hinge_axis;
   if (std::abs(s.norm() - 1.0) > 1e-9 || std::abs(h.norm() - 1.0) > 1e-9 || std::abs(s.dot(h)) > 1e-9)
@@ -43,7 +42,7 @@ WingBody::WingBody(const wing::WingModel& model, const WingPlacement& placement)
 }
 
 cfd::mesh::RigidPose WingBody::pose(double t, double theta) const {
-  return cfd::flapping_pose(flapping_of(model_, placement_), model_.flap.evaluate(t).value, 0.0, theta);
+  return cfd::flapping_pose(motion_, model_.flap.evaluate(t).value, 0.0, theta);
 }
 
 Mat3 WingBody::wing_axes(double t, double theta) const { return pose(t, theta).rotation * axes_0_; }

@@ -9,6 +9,7 @@
 /// axis and y_w along the hinge axis; R_0w = R(e_s, φ) R(e_h, θ) B with B = [e_s e_h e_s×e_h],
 /// which is the wing tier's R_0w = A_x(φ) A_y(θ) when F0 is the wing axes as meshed (the default,
 /// and the axes of the generated wing block).
+#include "flapsim/cfd/block_motion.hpp"
 #include "flapsim/fsi/pitching_body.hpp"
 #include "flapsim/wing/pitch_dynamics.hpp"
 #include "flapsim/wing/wing_model.hpp"
@@ -54,7 +55,8 @@ class WingBody final : public PitchingBody {
  private:
   wing::WingModel model_;
   WingPlacement placement_;
-  Mat3 axes_0_;  // B: wing axes as meshed
+  cfd::FlappingMotion motion_;  // the block's stroke and hinge axes about the root, φ(t)
+  Mat3 axes_0_;                 // B: wing axes as meshed
   wing::PitchDynamics dynamics_;
 };
 

@@ -11,7 +11,6 @@
 #include <functional>
 
 #include "flapsim/core/error.hpp"
-
 #include "flapsim/integrate/extrapolated_rk4.hpp"
 #include "flapsim/integrate/schemes.hpp"
 

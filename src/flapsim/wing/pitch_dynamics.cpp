@@ -33,6 +33,16 @@ double limiter_scale(const HingeLimit& limit, double theta) {
   return 1.0 - excess / limit.band;  // Eq. (2.22), linear ramp (spec §1.8)
 }
 
+double strain_energy(const Hinge& hinge, double theta) {
+  double e = 0.5 * hinge.stiffness * theta * theta;
+  const HingeLimit& lim = hinge.limit;
+  if (lim.kind == HingeLimit::Kind::kStiffness && std::abs(theta) > lim.theta_limit) {
+    const double excess = std::abs(theta) - lim.theta_limit;
+    e += 0.5 * lim.k_c * excess * excess;
+  }
+  return e;
+}
+
 double kinetic_energy(const WingInertia& J, double phi_dot, double theta, double theta_dot) {
   const double c = std::cos(theta), s = std::sin(theta);
   const double wx = phi_dot * c, wy = theta_dot, wz = phi_dot * s;

@@ -29,6 +29,10 @@ double limit_torque(const HingeLimit& limit, double theta, double theta_dot);
 /// across the band Δθ_limit.
 double limiter_scale(const HingeLimit& limit, double theta);
 
+/// Strain energy of the hinge spring, ½ k_h θ², plus that of the enlarged-stiffness limit (2.23)
+/// beyond θ_limit.
+double strain_energy(const Hinge& hinge, double theta);
+
 /// Kinetic energy of the wing, Eq. (2.5) (with J_z in place of J_x + J_y when not a thin plate).
 double kinetic_energy(const WingInertia& J, double phi_dot, double theta, double theta_dot);
 

@@ -144,12 +144,7 @@ WingSample make_sample(const PitchDynamics& dyn, double t, const PitchDynamics::
                         s.loads.moment_total().y() - s.tau_hinge;
   }
   s.power = s.tau_drive * s.phi.rate + s.tau_pitch_drive * s.theta.rate;
-  double strain = 0.5 * m.hinge.stiffness * s.theta.value * s.theta.value;
-  if (lim.kind == HingeLimit::Kind::kStiffness && std::abs(s.theta.value) > lim.theta_limit) {
-    const double e = std::abs(s.theta.value) - lim.theta_limit;
-    strain += 0.5 * lim.k_c * e * e;
-  }
-  s.energy = kinetic_energy(m.inertia, s.phi.rate, s.theta.value, s.theta.rate) + strain;
+  s.energy = kinetic_energy(m.inertia, s.phi.rate, s.theta.value, s.theta.rate) + strain_energy(m.hinge, s.theta.value);
   s.work_drive = y[2];
   if (m.inertia.mass) {
     const auto f = inertial_force(m.inertia, s.phi, s.theta);

@@ -47,9 +47,7 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     }
     PitchState init = c.initial;
     if (const auto p = body->prescribed_pitch(t0)) init = {p->value, p->rate};
-    int block = -1;
-    for (std::size_t b = 0; b < c.flow.blocks.size(); ++b)
-      if (c.flow.blocks[b].name == c.wing_block) block = static_cast<int>(b);
+    const int block = c.wing_block_index;
     const cfd::BlockPose initial_pose{block, body->pose(t0, init.theta)};
     sim_ptr = std::make_unique<cfd::FlowSimulation>(c.flow, std::vector<std::string>{c.wing_block},
                                                     std::span<const cfd::BlockPose>(&initial_pose, 1));

@@ -62,12 +62,7 @@ class WingRecorder final : public FsiRecorder {
     const double tau_pitch = m.pitch ? J.Jy * (thdd - body_.pitch_acceleration(t, s.state, f.moment_w.y())) : 0.0;
     const double power = tau_drive * phi.rate + tau_pitch * thd;
     if (!h_.t.empty()) work_ += 0.5 * (t - h_.t.back()) * (power + h_.power.back());
-    double strain = 0.5 * m.hinge.stiffness * th * th;
-    if (lim.kind == wing::HingeLimit::Kind::kStiffness && std::abs(th) > lim.theta_limit) {
-      const double e = std::abs(th) - lim.theta_limit;
-      strain += 0.5 * lim.k_c * e * e;
-    }
-    const double energy = wing::kinetic_energy(J, phi.rate, th, thd) + strain;
+    const double energy = wing::kinetic_energy(J, phi.rate, th, thd) + wing::strain_energy(m.hinge, th);
     row_ = {t, phi.value, th, phi.rate, thd, phi.accel, thdd, f.lift, f.drag, f.normal, f.moment_w.y(),
             f.moment_w.x(), tau_hinge, tau_drive};
     if (m.pitch) row_.push_back(tau_pitch);
