@@ -7,6 +7,7 @@
 #include <random>
 
 #include "flapsim/config/mav_case.hpp"
+#include "flapsim/config/vehicle_file.hpp"
 #include "flapsim/mav/flight.hpp"
 #include "flapsim/mav/multibody.hpp"
 #include "mujoco_model.hpp"
@@ -23,7 +24,7 @@ void state(Vec10& q, Vec10& qd) {
 
 // Kinematics, M, C q̇, ∂V/∂q and the 8x8 solve of the reduced model (3.27).
 void BM_FlapsimReducedRhs(benchmark::State& s) {
-  const MavModel m = mav_preset("MAV_I");
+  const MavModel m = flapsim::config::vehicle_preset("MAV_I").model;
   Vec10 q, qd;
   state(q, qd);
   for (auto _ : s) {
@@ -35,7 +36,7 @@ BENCHMARK(BM_FlapsimReducedRhs);
 
 // The same with all 10 coordinates free (10x10 solve): MuJoCo's problem exactly.
 void BM_FlapsimFreeRhs(benchmark::State& s) {
-  const MavModel m = mav_preset("MAV_I");
+  const MavModel m = flapsim::config::vehicle_preset("MAV_I").model;
   Vec10 q, qd;
   state(q, qd);
   for (auto _ : s) {
@@ -84,7 +85,7 @@ void BM_Mav1OneSecondFlightReduced(benchmark::State& s) {
 BENCHMARK(BM_Mav1OneSecondFlightReduced)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_MujocoForward(benchmark::State& s) {
-  const MavModel m = mav_preset("MAV_I");
+  const MavModel m = flapsim::config::vehicle_preset("MAV_I").model;
   testing::MujocoMav mj(m);
   Vec10 q, qd;
   state(q, qd);

@@ -12,7 +12,8 @@ function(flapsim_test_module name)
 endfunction()
 
 flapsim_test_module(core core/test_units.cpp)
-flapsim_test_module(config config/test_wing_case.cpp config/test_shipped_cases.cpp)
+flapsim_test_module(config config/test_wing_case.cpp config/test_shipped_cases.cpp
+  config/test_vehicle_file.cpp)
 flapsim_test_module(control control/test_profile.cpp)
 flapsim_test_module(aero aero/test_planform.cpp aero/test_qs_wing.cpp)
 flapsim_test_module(integrate integrate/test_convergence.cpp integrate/test_driver.cpp)
@@ -24,7 +25,8 @@ add_subdirectory(cli)
 
 # Whole vehicle: checked against MuJoCo (the independent multibody engine of issue 3).
 find_package(mujoco REQUIRED CONFIG)
-flapsim_test_module(mav mav/test_multibody.cpp mav/test_flight.cpp mav/test_reduced_models.cpp)
+flapsim_test_module(mav mav/test_multibody.cpp mav/test_flight.cpp mav/test_reduced_models.cpp
+  mav/test_vehicle_modes.cpp)
 target_link_libraries(flapsim_mav_tests PRIVATE mujoco::mujoco)
 
 # CFD tier (issue 4): meshes and geometry, mesh files and generators, overset assembly.

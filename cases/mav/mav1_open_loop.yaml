@@ -4,33 +4,19 @@
 # states; P4 has ~50 % error in the maximum body pitch), body parameters P7 of Table 3.1.
 # Reported (CFD and QS alike, 0-0.2 s): x_b, z_b within -0.15...0.05 m, body pitch -0.5...1.0 rad.
 # Case (II) of R9 is `--set kinematics.flap.bias=0.1` (mav1_open_loop_bias.yaml).
-# Planform: not tabulated; c(r) = 4 mm sin^0.6(pi r / 15.3 mm) as in cases/wing/mav1_passive_p4.yaml.
 name: mav1-open-loop
 vehicle:
-  preset: MAV_I               # Appendix B, hinge 1.5 uN*m/rad (Table 2.4)
+  preset: MAV_I               # cases/vehicles/mav1.yaml: Appendix B, hinge 1.5 uN*m/rad (Table 2.4)
 fluid:
   medium: air
 aero:
   model: qs
   wing:
     preset: P5
-    planform:
-      shape: bio
-      span: 15.3 mm
-      max_chord: 4.0 mm
-      exponent: 0.6
-      le_offset: 0.8 mm       # d_h of Table 2.4
     elements: 20
   body:
     model: morison
-    diameter: 3 mm            # d_e, Table 3.1
-    C_d: 1.0
-    C_a: 1.0
-    induced_flow:             # P7 (Table 3.1)
-      r_c: 1.25 mm
-      c_loc: 1.8
-      theta_c: 0.995 rad
-      phase_lag: 45 deg       # 2 pi f dt_phi = 0.25 pi
+    preset: P7                # Table 3.1: d_e 3 mm, C_b,d = C_b,a = 1, induced flow at 100 Hz
 kinematics:
   flap:
     type: sinusoid

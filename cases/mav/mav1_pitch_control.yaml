@@ -13,23 +13,10 @@ aero:
   model: qs
   wing:
     preset: P5
-    planform:
-      shape: bio
-      span: 15.3 mm
-      max_chord: 4.0 mm
-      exponent: 0.6
-      le_offset: 0.8 mm
     elements: 20
   body:
     model: morison
-    diameter: 3 mm
-    C_d: 1.0
-    C_a: 1.0
-    induced_flow:
-      r_c: 1.25 mm
-      c_loc: 1.8
-      theta_c: 0.995 rad
-      phase_lag: 45 deg
+    preset: P7                # Table 3.1: d_e 3 mm, C_b,d = C_b,a = 1, induced flow at 100 Hz
 kinematics:
   flap:
     type: sinusoid

@@ -8,7 +8,7 @@
 #  (c) hinge stiffness 1.8, 3.0, 4.0, 6.0 uN*m/rad without collision and ground models: one of them
 #      climbs highest (the value is lost in print):
 #        flapsim sweep cases/mav/mav2_air_sensitivity.yaml \
-#          --vary vehicle.hinge_stiffness="1.8 uN*m/rad,3 uN*m/rad,4 uN*m/rad,6 uN*m/rad"
+#          --vary vehicle.wing.hinge_stiffness="1.8 uN*m/rad,3 uN*m/rad,4 uN*m/rad,6 uN*m/rad"
 #        (on a copy without hinge_limit and ground)
 # Leg tips as in mav2_jump.yaml (not reported).
 name: mav2-air-sensitivity
@@ -20,12 +20,6 @@ aero:
   model: qs
   wing:
     preset: P11
-    planform:
-      shape: bio
-      span: 15.4 mm
-      max_chord: 5.7 mm
-      exponent: 1.23
-      le_offset: 0.64 mm
     elements: 20
     alpha_v: 1.3
     alpha_a: 0.63

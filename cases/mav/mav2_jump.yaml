@@ -14,26 +14,13 @@ aero:
   model: qs
   wing:
     preset: P11
-    planform:
-      shape: bio
-      span: 15.4 mm
-      max_chord: 5.7 mm
-      exponent: 1.23
-      le_offset: 0.64 mm
     elements: 20
-    alpha_v: 1.3
-    alpha_a: 0.63
   body:
     model: morison
-    diameter: 1.6 mm
-    C_d: 2.0
-    C_a: 2.5
-hinge_limit:
-  theta_limit: 0.55 rad
-  k_c: 10 uN*m/rad
-  c_c: 0.01 uN*m*s/rad
+    preset: P12               # Table 3.3: d_e 1.6 mm, C_b,d 2.0, C_b,a 2.5
+corrections: P13              # Table 3.4: alpha_v 1.3, alpha_a 0.63, pitch limit 0.55 rad with
+                              # k_c 10 uN*m/rad and c_c 0.01 uN*m*s/rad, k_leg 1 N/m
 ground:
-  leg_stiffness: 1.0 N/m
   legs: [[-5 mm, 0 mm, 3 mm], [-5 mm, 0 mm, -3 mm]]
 kinematics:
   flap:

@@ -8,36 +8,23 @@
 # Choices where the dissertation is silent: t_c = 0.1 s (not reported); the displaced volume
 # for buoyancy defaults to the body cylinder pi/4 d_e^2 l_b (not reported); the leg-ground model
 # of P13 is not included in this case (the vehicle starts clear of the tank floor).
-# Planform: not tabulated; c(r) = 5.7 mm sin^1.23(pi r / 15.4 mm) (mean chord 3.4 mm, Table A.1).
 name: mav2-underwater-test2
 vehicle:
-  preset: MAV_II              # Appendix B, hinge 2.44 uN*m/rad (Table 3.2)
+  preset: MAV_II              # cases/vehicles/mav2.yaml: Appendix B, hinge 2.44 uN*m/rad (Table 3.2)
 fluid:
   medium: water
 aero:
   model: qs
   wing:
     preset: P11               # Table 3.2, with the sin(2 alpha)-corrected rotational force
-    planform:
-      shape: bio
-      span: 15.4 mm
-      max_chord: 5.7 mm
-      exponent: 1.23
-      le_offset: 0.64 mm
     elements: 20
-    alpha_v: 1.3              # Table 3.4 (P13)
-    alpha_a: 0.63
   body:
     model: morison
-    diameter: 1.6 mm          # P12 (Table 3.3)
-    C_d: 2.0
-    C_a: 2.5
+    preset: P12               # Table 3.3: d_e 1.6 mm, C_b,d 2.0, C_b,a 2.5
   buoyancy: {}                # displaced volume: pi/4 d_e^2 l_b
   added_mass: strong
-hinge_limit:                  # extra bending torque (3.59), P13
-  theta_limit: 0.55 rad
-  k_c: 10 uN*m/rad
-  c_c: 0.01 uN*m*s/rad
+corrections: P13              # Table 3.4: alpha_v 1.3, alpha_a 0.63, pitch limit 0.55 rad with
+                              # k_c 10 uN*m/rad and c_c 0.01 uN*m*s/rad, k_leg 1 N/m
 kinematics:
   flap:
     type: sinusoid

@@ -139,11 +139,20 @@ flapsim_cli_test(mav_diverging_run_keeps_rows_and_failed_summary 1 [[non-finite|
   --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -ge 2]]
   -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav2_underwater_test1.yaml --set aero.added_mass=lagged --set time.end=0.3s --quiet --out @TMP@/out)
 flapsim_cli_test(mav_sweep_writes_table_and_plots 0 [[^$]]
-  --check [[head -n 1 @TMP@/out/sweep.csv | grep -q '^vehicle\.hinge_stiffness\[N\*m/rad\],final_x_b\[m\]']]
+  --check [[head -n 1 @TMP@/out/sweep.csv | grep -q '^vehicle\.wing\.hinge_stiffness\[N\*m/rad\],final_x_b\[m\]']]
   --check [[test "$(grep -c ',ok$' @TMP@/out/sweep.csv)" -eq 2]]
   --check [[grep -q '^| 1uN\*m/rad |' @TMP@/out/sweep.md]]
   --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/sweep.png"
-  -- ${FLAPSIM} sweep ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --vary vehicle.hinge_stiffness=1uN*m/rad,2uN*m/rad --set time.end=0.01s --quiet --out @TMP@/out)
+  -- ${FLAPSIM} sweep ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --vary vehicle.wing.hinge_stiffness=1uN*m/rad,2uN*m/rad --set time.end=0.01s --quiet --out @TMP@/out)
+# Issue 13: a vehicle on a balance writes its clamp columns and means, and plots.
+flapsim_cli_test(mav_clamped_run_writes_the_balance_reading 0 [[^$]]
+  --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q 'clamp_force_x0\[N\],clamp_force_y0\[N\],clamp_force_z0\[N\],clamp_moment_x_b\[N\*m\]']]
+  --check [[grep -q '"mean_clamp_force_x0\[N\]"' @TMP@/out/summary.json]]
+  --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/flight.gif"
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_clamped_mixed_frequency.yaml --set time.cycles=1 --quiet --out @TMP@/out)
+# A vehicle that cannot fly is refused before the run, naming the preset file's key.
+flapsim_cli_test(mav_wing_root_inside_the_body_is_refused 1 [[vehicle\.wing: root at .* lies inside the body]]
+  -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml "--set=vehicle.wing.root=[0 mm, 1 mm, 0 mm]" --out @TMP@/out)
 flapsim_cli_test(mav_time_averaged_run_writes_one_row_per_period 0 [[^$]]
   --check [[test "$(wc -l < @TMP@/out/timeseries.csv)" -eq 6]]
   --check [[grep -q '"status": "ok"' @TMP@/out/summary.json]]

@@ -10,6 +10,7 @@
 
 #include "flapsim/config/mav_case.hpp"
 #include "flapsim/config/wing_case.hpp"
+#include "flapsim/config/vehicle_file.hpp"
 #include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/mav/flight.hpp"
@@ -53,7 +54,7 @@ TEST(Flight, HeavyBodyLimitReproducesTheSingleWingTier) {
                     w.inertia(2, 2) + w.mass * (xc * xc + yc * yc),
                     w.inertia(0, 1) - w.mass * xc * yc, {}, 0, 0};
   single.hinge.stiffness = w.hinge_stiffness;
-  single.flap = mc.model.flap;
+  single.flap = mc.model.flap[0];
   wing::RunSettings rs;
   rs.t_end = mc.t_end;
   rs.steps = mc.steps;
@@ -89,9 +90,11 @@ TEST(Flight, EveryShippedVehicleCaseLoadsAndRunsBriefly) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
     const config::MavCase full = config::load_mav_case(e.path().string());
-    const double two_cycles = 2.0 / full.model.flap.frequency();
-    const config::MavCase mc =
-        config::load_mav_case(e.path().string(), {{"time.end", std::to_string(two_cycles)}});
+    const double two_cycles = 2.0 / flap_frequency(full.model);
+    const bool by_cycles = full.resolved.values["time"].contains("cycles");
+    const config::MavCase mc = config::load_mav_case(
+        e.path().string(), {{by_cycles ? "time.cycles" : "time.end", by_cycles ? "2" : std::to_string(two_cycles)}});
+    EXPECT_TRUE(full.warnings.empty());
     int samples = 0;
     simulate_flight(mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps, [&](const FlightSample& s) {
       EXPECT_TRUE(s.q.allFinite());
@@ -140,9 +143,9 @@ namespace {
 // down through pitch -π/2 at t ≈ 0.036 s (spec/dynamics.md §4, from an independent reference).
 std::vector<FlightSample> tumble(Attitude attitude, double t_end) {
   FlightModel fm;
-  fm.vehicle = mav_preset("MAV_II");
+  fm.vehicle = config::vehicle_preset("MAV_II").model;
   fm.aero.wings_enabled = false;
-  fm.flap = control::Profile(control::Sinusoid{pi / 3, 100, 0, 0});
+  fm.flap.fill(control::Profile(control::Sinusoid{pi / 3, 100, 0, 0}));
   fm.attitude = attitude;
   integrate::StepSettings st;
   st.dt = 1e-6;
@@ -362,7 +365,7 @@ std::string mav_error(const std::map<std::string, std::string>& overrides) {
 TEST(MavCase, BadInputIsReportedWithTheKeyAndReason) {
   EXPECT_NE(mav_error({{"vehicle.preset", "MAV_III"}}).find("vehicle.preset: 'MAV_III' is not one of"),
             std::string::npos);
-  EXPECT_NE(mav_error({{"vehicle.hinge_stiffness", "-1 uN*m/rad"}}).find("non-physical"), std::string::npos);
+  EXPECT_NE(mav_error({{"vehicle.wing.hinge_stiffness", "-1 uN*m/rad"}}).find("non-physical"), std::string::npos);
   EXPECT_NE(mav_error({{"aero.wing.spam", "1"}}).find("unknown key 'aero.wing.spam'"), std::string::npos);
   EXPECT_NE(mav_error({{"aero.body.diameter", "3 mg"}}).find("wrong dimension"), std::string::npos);
   EXPECT_NE(mav_error({{"attitude", "matrix"}}).find("attitude: 'matrix' is not one of"), std::string::npos);
@@ -496,13 +499,13 @@ TEST(Flight, InducedFlowOnTheBodyEqualsAnIndependentIntegrationOf351And352) {
   const auto& ind = *a.body.induced;
   const BodyAero& b = a.body;
   const MavModel& v = mc.model.vehicle;
-  const double f = mc.model.flap.frequency(), dt_phi = ind.phase_lag / (2 * std::numbers::pi * f);
+  const double f = mc.model.flap[0].frequency(), dt_phi = ind.phase_lag / (2 * std::numbers::pi * f);
   for (double t : {0.0013, 0.0041, 0.0077}) {
     Vec10 q = Vec10::Zero(), qd = Vec10::Zero();
     const FlightLoads L = flight_loads(v, a, kinematics(v, q, qd), qd, {&mc.model.flap, f}, t);
     // [3.51a] v_c(t) = φ̂'(t - Δt) r_c cos θ_c cos φ̂(t - Δt), its rate by central differences.
     const auto v_c = [&](double s) {
-      const control::AngleSample p = mc.model.flap.evaluate(s - dt_phi);
+      const control::AngleSample p = mc.model.flap[0].evaluate(s - dt_phi);
       return p.rate * ind.r_c * std::cos(ind.theta_c) * std::cos(p.value);
     };
     const double h = 1e-7, vc = v_c(t), vc_dot = (v_c(t + h) - v_c(t - h)) / (2 * h);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "flapsim/config/vehicle_file.hpp"
 #include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/integrate/schemes.hpp"
@@ -39,7 +40,7 @@ double scaled_norm(const Vec10& h, const Vec10& w) { return (w.asDiagonal() * h)
 class MujocoReference : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
-  const MavModel m = mav_preset(GetParam());
+  const MavModel m = config::vehicle_preset(GetParam()).model;
   testing::MujocoMav mj(m);
   std::mt19937 rng(7);
   double worst_M = 0, worst_h = 0;
@@ -70,7 +71,7 @@ TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
 TEST_P(MujocoReference, DriveTorquesOfEquation326EqualMujocoInverseDynamics) {
   // Solve the reduced model (3.27) for given flap accelerations, hand the full q̈ to MuJoCo's
   // inverse dynamics: the force it needs is the drive torque on the flap joints and nothing else.
-  const MavModel m = mav_preset(GetParam());
+  const MavModel m = config::vehicle_preset(GetParam()).model;
   testing::MujocoMav mj(m);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -97,7 +98,7 @@ TEST_P(MujocoReference, DriveTorquesOfEquation326EqualMujocoInverseDynamics) {
 INSTANTIATE_TEST_SUITE_P(AppendixB, MujocoReference, ::testing::Values("MAV_I", "MAV_II"));
 
 TEST(Multibody, MassMatrixIsSymmetricPositiveDefinite) {
-  const MavModel m = mav_preset("MAV_II");
+  const MavModel m = config::vehicle_preset("MAV_II").model;
   std::mt19937 rng(3);
   for (int n = 0; n < 20; ++n) {
     Vec10 q, qd;
@@ -143,7 +144,7 @@ Momenta momenta(const MavModel& m, const Vec10& q, const Vec10& qd) {
 // Linear momentum = total mass × the rate of the system CoM, by central differences of positions
 // alone (independent of the velocity Jacobians the library uses).
 TEST(Multibody, LinearMomentumIsTotalMassTimesTheCentreOfMassRate) {
-  const MavModel m = mav_preset("MAV_II");
+  const MavModel m = config::vehicle_preset("MAV_II").model;
   const Vec10 q = (Vec10() << 0.01, -0.02, 0.03, 0.2, 0.4, -0.3, 0.5, 0.3, -0.6, -0.2).finished();
   const Vec10 qd = (Vec10() << 0.1, -0.05, 0.02, 3, -2, 1, 150, 80, -140, -60).finished();
   const auto com = [&](const Vec10& x) {
@@ -159,7 +160,7 @@ TEST(Multibody, LinearMomentumIsTotalMassTimesTheCentreOfMassRate) {
 }
 
 TEST(Multibody, FrozenFlappingWithoutGravityConservesMomentaAndEnergy) {
-  MavModel m = mav_preset("MAV_I");
+  MavModel m = config::vehicle_preset("MAV_I").model;
   m.gravity = 0;
   PrescribedFlight sys{&m, 0.0, 100, {}};  // φ frozen at 0: the drive torque does no work
   PrescribedFlight::State y{};
@@ -188,7 +189,7 @@ TEST(Multibody, FrozenFlappingWithoutGravityConservesMomentaAndEnergy) {
 }
 
 TEST(Multibody, AllTenCoordinatesFreeConserveEnergyWithGravityAndSprings) {
-  const MavModel m = mav_preset("MAV_II");
+  const MavModel m = config::vehicle_preset("MAV_II").model;
   struct Free {
     using State = std::array<double, 20>;
     using Load = int;
@@ -227,7 +228,7 @@ TEST(Multibody, AllTenCoordinatesFreeConserveEnergyWithGravityAndSprings) {
 }
 
 TEST(Multibody, SymmetricFlappingKeepsTheMotionPlanar) {
-  const MavModel m = mav_preset("MAV_II");
+  const MavModel m = config::vehicle_preset("MAV_II").model;
   PrescribedFlight sys{&m, pi / 3, 100, {}};
   PrescribedFlight::State y{};
   for (int n = 0; n < 2000; ++n) integrate::rk4_step(sys, n * 1e-5, y, 1e-5);
@@ -242,7 +243,7 @@ TEST(Multibody, SymmetricFlappingKeepsTheMotionPlanar) {
 TEST(Multibody, ClampedBodyReducesToTheSingleWingEquations27And28) {
   // Body at rest and held: the right wing's pitch row and flap row are Eqs. (2.7), (2.8) with the
   // inertia moved to the root (parallel-axis theorem), computed here by the single-wing tier.
-  MavModel m = mav_preset("MAV_I");
+  MavModel m = config::vehicle_preset("MAV_I").model;
   m.gravity = 0;  // Chapter 2 neglects wing gravity
   const WingParams& w = m.wings[1];
   const double xc = w.com_i.x(), yc = w.com_i.y();
@@ -272,13 +273,13 @@ TEST(Multibody, ClampedBodyReducesToTheSingleWingEquations27And28) {
 }
 
 TEST(Multibody, NonPhysicalInertiaIsRejected) {
-  MavModel m = mav_preset("MAV_I");
+  MavModel m = config::vehicle_preset("MAV_I").model;
   m.wings[0].inertia(1, 1) = -1e-12;
   EXPECT_THROW(validate(m), ConfigError);
-  m = mav_preset("MAV_I");
+  m = config::vehicle_preset("MAV_I").model;
   m.body.inertia(0, 0) = 1e-6;  // violates the triangle inequality
   EXPECT_THROW(validate(m), ConfigError);
-  EXPECT_THROW(mav_preset("MAV_III"), ConfigError);
+  EXPECT_THROW(config::vehicle_preset("MAV_III"), ConfigError);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ TEST(Sweep, VehicleCellsEqualTheSingleFlights) {
   EXPECT_EQ(sweep_kind(mav_case), SweepKind::kMav);
   EXPECT_EQ(sweep_kind(kCase), SweepKind::kWing);
   const std::map<std::string, std::string> base = {{"time.end", "20 ms"}};
-  const std::vector<SweepAxis> axes = {parse_sweep_axis("vehicle.hinge_stiffness=1 uN*m/rad,2 uN*m/rad")};
+  const std::vector<SweepAxis> axes = {parse_sweep_axis("vehicle.wing.hinge_stiffness=1 uN*m/rad,2 uN*m/rad")};
   const auto cells = run_sweep(mav_case, base, axes, 2);
   ASSERT_EQ(cells.size(), 2u);
   for (const auto& c : cells) {

@@ -10,8 +10,10 @@
 #include "flapsim/aero/qs_coefficients.hpp"
 #include "flapsim/config/qs_preset_file.hpp"
 #include "flapsim/config/sections.hpp"
+#include "flapsim/config/vehicle_file.hpp"
 #include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/mav/body_presets.hpp"
 
 namespace flapsim::config {
 namespace {
@@ -29,19 +31,33 @@ Vec3 vec3(const Node& n, const std::string& key, const Dimension& d) {
   return Vec3(v[0], v[1], v[2]);
 }
 
-void parse_wing_aero(const Node& n, const std::string& base_dir, mav::FlightAero& a) {
+// The QS set of the wings; their shape is the vehicle's (one planform for inertia and loads).
+void parse_wing_aero(const Node& n, const std::string& base_dir, const mav::MavModel& v,
+                     mav::FlightAero& a, std::vector<std::string>& warnings) {
+  // a.alpha_v, a.alpha_a hold the defaults (1, or a correction set's) on entry.
+  if (n.has("planform"))
+    n.fail("planform", "the planform belongs to the vehicle (vehicle.wing.planform, or the "
+                       "vehicle file's), so that the wing's inertia and its QS loads use one shape");
   std::optional<aero::QsPreset> preset;
   if (n.has("preset")) {
     preset = parse_qs_preset(n, "preset", base_dir);
     a.wing_qs.coefficients = preset->coefficients;
   }
   parse_coefficients(n, a.wing_qs.coefficients);
-  const aero::Planform p =
-      parse_planform(n.child("planform"), base_dir, preset ? preset->le_offset : std::nullopt);
   const int n_el = n.integer_or("elements", aero::kDefaultBladeElements, 1, 100000);
-  a.wing_elements = {aero::make_blade_elements(p, n_el), aero::make_blade_elements(p, n_el)};
-  a.alpha_v = n.quantity_or("alpha_v", kOne, 1.0, Bounds::non_negative());  // (3.49)
-  a.alpha_a = n.quantity_or("alpha_a", kOne, 1.0, Bounds::non_negative());
+  for (int i = 0; i < 2; ++i) {
+    const aero::Planform& p = v.wings[static_cast<std::size_t>(i)].planform;
+    a.wing_elements[static_cast<std::size_t>(i)] = aero::make_blade_elements(p, n_el);
+    // A QS set calibrated with another LE-to-hinge distance (Table 2.4 lists d_h with P4, P5).
+    const double d_h = -p.section(0.5 * p.span()).xi_le;
+    if (i == 1 && preset && preset->le_offset && std::abs(*preset->le_offset - d_h) > 1e-6)
+      warnings.push_back(fmt::format("{}: QS set {} was calibrated with d_h = {:g} mm; the "
+                                     "vehicle's wing has {:g} mm at mid-span",
+                                     n.where("preset"), preset->name, *preset->le_offset * 1e3,
+                                     d_h * 1e3));
+  }
+  a.alpha_v = n.quantity_or("alpha_v", kOne, a.alpha_v, Bounds::non_negative());  // (3.49)
+  a.alpha_a = n.quantity_or("alpha_a", kOne, a.alpha_a, Bounds::non_negative());
   n.finish();
 }
 
@@ -49,19 +65,36 @@ void parse_body_aero(const Node& n, const mav::MavModel& v, mav::BodyAero& b) {
   const std::string model = n.choice_or("model", {"morison", "none"}, "morison");
   b.enabled = model == "morison";
   if (!b.enabled) return;  // model: none switches the body loads off; its other keys stay unread
-  b.diameter = n.quantity("diameter", kLength, Bounds::positive());  // d_e, Tables 3.1/3.3
-  b.length = n.quantity_or("length", kLength, v.body.length, Bounds::positive());
-  b.head_to_com = n.quantity_or("head_to_com", kLength, v.body.head_to_com, Bounds::non_negative());
-  if (b.head_to_com > b.length) n.fail("head_to_com", "longer than the body");
-  b.C_d = n.quantity_or("C_d", kOne, 1.0, Bounds::non_negative());
-  b.C_a = n.quantity_or("C_a", kOne, 1.0, Bounds::non_negative());
+  // A named set (P6-P10 of Table 3.1, P12 of Table 3.3) first, then the keys given here.
+  // d_e: the set's, else the vehicle's cylinder.
+  b.diameter = v.body.diameter;
+  if (n.has("preset")) {
+    const mav::BodyQsPreset& p = mav::body_qs_preset(n.choice_or("preset", mav::body_qs_preset_names(), ""));
+    b.diameter = p.diameter;
+    b.C_d = p.C_d;
+    b.C_a = p.C_a;
+    b.induced = p.induced;
+  }
+  b.diameter = n.quantity_or("diameter", kLength, b.diameter, Bounds::positive());
+  b.length = v.body.length;
+  b.head_to_com = v.body.head_to_com;
+  b.C_d = n.quantity_or("C_d", kOne, b.C_d, Bounds::non_negative());
+  b.C_a = n.quantity_or("C_a", kOne, b.C_a, Bounds::non_negative());
   b.elements = n.integer_or("elements", 20, 1, 10000);
-  if (auto ind = n.optional_child("induced_flow")) {  // (3.51), Table 3.1
+  if (n.has("induced_flow") && !n.is_section("induced_flow")) {
+    n.choice_or("induced_flow", {"none"}, "none");
+    b.induced.reset();  // `induced_flow: none` switches a set's induced flow off
+  } else if (auto ind = n.optional_child("induced_flow")) {  // (3.51), Table 3.1
+    const mav::BodyAero::InducedFlow d = b.induced.value_or(mav::BodyAero::InducedFlow{});
+    const bool from_set = b.induced.has_value();
     mav::BodyAero::InducedFlow f;
-    f.r_c = ind->quantity("r_c", kLength, Bounds::positive());
-    f.c_loc = ind->quantity("c_loc", kOne, Bounds::any());
-    f.theta_c = ind->quantity("theta_c", kAngle, Bounds::any());
-    f.phase_lag = ind->quantity_or("phase_lag", kAngle, 0.0, Bounds::any());
+    const auto req = [&](const char* key, const units::Dimension& dim, double fallback, Bounds bd) {
+      return from_set ? ind->quantity_or(key, dim, fallback, bd) : ind->quantity(key, dim, bd);
+    };
+    f.r_c = req("r_c", kLength, d.r_c, Bounds::positive());
+    f.c_loc = req("c_loc", kOne, d.c_loc, Bounds::any());
+    f.theta_c = req("theta_c", kAngle, d.theta_c, Bounds::any());
+    f.phase_lag = ind->quantity_or("phase_lag", kAngle, d.phase_lag, Bounds::any());
     ind->finish();
     b.induced = f;
   }
@@ -101,11 +134,23 @@ void parse_dynamics(const Node& d, mav::FlightModel& fm) {
 
 MavCase load_mav_case(const std::string& file,
                       const std::map<std::string, std::string>& overrides) {
-  auto source = std::make_shared<Source>(Source{file, overrides});
+  // --set vehicle.KEY reaches a vehicle given by preset or file (as --set wing.KEY reaches the
+  // wing case of a coupled case); an inline vehicle takes them as any other key.
+  std::map<std::string, std::string> case_overrides, vehicle_overrides;
+  for (const auto& [k, v] : overrides) {
+    if (k.rfind("vehicle.", 0) == 0 && k != "vehicle.preset" && k != "vehicle.file")
+      vehicle_overrides[k.substr(8)] = v;
+    else
+      case_overrides[k] = v;
+  }
+  YAML::Node yaml = load_yaml(file, case_overrides);
+  const YAML::Node v = yaml["vehicle"];
+  const bool by_reference = v.IsMap() && (v["preset"].IsDefined() || v["file"].IsDefined());
+  if (!by_reference) yaml = load_yaml(file, overrides);
+  auto source = std::make_shared<Source>(Source{file, by_reference ? case_overrides : overrides});
   MavCase mc;
   mc.file = file;
   mc.overrides = overrides;
-  const YAML::Node yaml = load_yaml(file, overrides);
   const Node root(yaml, source, "", &mc.resolved);
   const std::string base_dir = fs::path(file).parent_path().string();
   mc.name = root.string_or("name", fs::path(file).stem().string());
@@ -114,40 +159,65 @@ MavCase load_mav_case(const std::string& file,
   mav::FlightModel& fm = mc.model;
 
   const Node veh = root.child("vehicle");
-  try {
-    fm.vehicle = mav::mav_preset(veh.choice_or("preset", {"MAV_I", "MAV_II"}, ""));
-  } catch (const ConfigError& e) {
-    veh.fail("preset", e.what());
+  std::optional<wing::HingeLimit> vehicle_limit;
+  if (by_reference) {
+    for (const auto& k : veh.keys())
+      if (k != "preset" && k != "file")
+        veh.fail(k, "a vehicle given by preset or file is changed with --set vehicle.KEY=VALUE; "
+                    "or write its whole definition here");
+    if (veh.has("preset") && veh.has("file")) veh.fail("file", "give either preset or file");
+    VehicleDefinition def;
+    if (veh.has("preset")) {
+      const auto names = vehicle_preset_names();
+      const std::string name = veh.choice_or("preset", names, "");
+      def = vehicle_preset(name, vehicle_overrides, &mc.resolved, "vehicle");
+    } else {
+      def = read_vehicle_file(resolve_path(base_dir, veh.string("file")), vehicle_overrides,
+                              &mc.resolved, "vehicle");
+    }
+    fm.vehicle = def.model;
+    vehicle_limit = def.hinge_limit;
+    veh.finish();
+  } else {
+    const VehicleDefinition def = parse_vehicle(veh, base_dir);
+    fm.vehicle = def.model;
+    vehicle_limit = def.hinge_limit;
   }
-  if (veh.has("hinge_stiffness")) {
-    const double k = veh.quantity("hinge_stiffness", kStiffness, Bounds::positive());
-    for (auto& w : fm.vehicle.wings) w.hinge_stiffness = k;
-  }
-  veh.finish();
   fm.vehicle.gravity = root.quantity_or("gravity", kAccel, constants::g, Bounds::non_negative());
   const std::string att = root.choice_or("attitude", {"dual-euler", "euler", "quaternion"}, "dual-euler");
   fm.attitude = att == "euler"        ? mav::Attitude::kEuler
                 : att == "dual-euler" ? mav::Attitude::kDualEuler
                                       : mav::Attitude::kQuaternion;
 
-  const double rho = parse_fluid_density(root, source, &mc.resolved);
+  std::array<double, 3> u_inf{};
+  const double rho = parse_fluid_density(root, source, &mc.resolved, &u_inf);
 
+  // Table 3.4's corrections by name: defaults for alpha_v, alpha_a, hinge_limit and the leg
+  // stiffness, each overridden where the case gives it.
+  std::optional<mav::CorrectionPreset> corr;
+  if (root.has("corrections"))
+    corr = mav::correction_preset(root.choice_or("corrections", mav::correction_preset_names(), ""));
   mav::FlightAero& a = fm.aero;
+  if (corr) {
+    a.alpha_v = corr->alpha_v;
+    a.alpha_a = corr->alpha_a;
+  }
   a.density = rho;
+  a.freestream_0 = Vec3(u_inf[0], u_inf[1], u_inf[2]);
   a.wing_qs.density = rho;
   const Node an = root.child("aero");
   const std::string model = an.choice_or("model", {"qs", "none"}, "qs");
   a.wings_enabled = model == "qs";
   if (a.wings_enabled) {
-    parse_wing_aero(an.child("wing"), base_dir, a);
+    parse_wing_aero(an.child("wing"), base_dir, fm.vehicle, a, mc.warnings);
     if (auto b = an.optional_child("body")) parse_body_aero(*b, fm.vehicle, a.body);
     const std::string coupling = an.choice_or("added_mass", {"strong", "lagged"}, "strong");
     fm.coupling = coupling == "strong" ? mav::AddedMassCoupling::kStrong : mav::AddedMassCoupling::kLagged;
     if (auto bu = an.optional_child("buoyancy")) {  // (3.53)
       a.buoyancy = true;
-      const double fallback = constants::pi / 4 * a.body.diameter * a.body.diameter * fm.vehicle.body.length;
+      const double d = fm.vehicle.body.diameter;
+      const double fallback = constants::pi / 4 * d * d * fm.vehicle.body.length;
       a.displaced_volume = bu->quantity_or("volume", kVolume, fallback, Bounds::positive());
-      if (!(a.displaced_volume > 0)) bu->fail("volume", "give the displaced volume (no body diameter)");
       bu->finish();
     }
     an.finish();
@@ -155,7 +225,9 @@ MavCase load_mav_case(const std::string& file,
   // With model: none the wing, body and buoyancy keys are left unread on purpose (so that
   // --set aero.model=none works on any case).
 
-  if (auto lim = root.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23)
+  if (vehicle_limit) fm.bending = *vehicle_limit;
+  if (corr) fm.bending = corr->hinge_limit;
+  if (auto lim = root.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23), the case's
     fm.bending.kind = wing::HingeLimit::Kind::kStiffness;
     fm.bending.theta_limit = lim->quantity("theta_limit", kAngle, Bounds::positive());
     fm.bending.k_c = lim->quantity("k_c", kStiffness, Bounds::any());
@@ -163,14 +235,25 @@ MavCase load_mav_case(const std::string& file,
     lim->finish();
   }
 
+  // Both wings alike (flap), or each its own (left.flap, right.flap; Sec. 3.8.2's 100/50 Hz).
   const Node kin = root.child("kinematics");
-  fm.flap = parse_profile(kin.child("flap"), base_dir);
+  const bool per_wing = kin.has("left") || kin.has("right");
+  if (per_wing) {
+    if (kin.has("flap")) kin.fail("flap", "give either flap (both wings) or left.flap and right.flap");
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Node side = kin.child(i == 0 ? "left" : "right");
+      fm.flap[i] = parse_profile(side.child("flap"), base_dir);
+      side.finish();
+    }
+  } else {
+    fm.flap[0] = fm.flap[1] = parse_profile(kin.child("flap"), base_dir);
+  }
   kin.finish();
 
   if (auto c = root.optional_child("control")) {  // (3.44)-(3.46)
-    const auto* sin = std::get_if<control::Sinusoid>(&fm.flap.kind());
-    if (sin == nullptr || sin->drift_rate != 0 || sin->phase != 0)
-      c->fail("", "control needs kinematics.flap of type sinusoid (amplitude, frequency, bias; no "
+    const auto* sin = std::get_if<control::Sinusoid>(&fm.flap[0].kind());
+    if (per_wing || sin == nullptr || sin->drift_rate != 0 || sin->phase != 0)
+      c->fail("", "control needs one kinematics.flap for both wings, of type sinusoid (amplitude, frequency, bias; no "
                   "phase or drift): the controller modulates its amplitude and bias");
     control::FlapControllerParams p;
     p.amplitude = sin->amplitude;
@@ -232,11 +315,15 @@ MavCase load_mav_case(const std::string& file,
 
   if (auto g = root.optional_child("ground")) {  // (3.60)
     mav::GroundContact gc;
-    gc.stiffness = g->quantity("leg_stiffness", units::Dimension{"N/m"}, Bounds::positive());
+    const units::Dimension kSpring{"N/m"};
+    gc.stiffness = corr ? g->quantity_or("leg_stiffness", kSpring, corr->leg_stiffness, Bounds::positive())
+                        : g->quantity("leg_stiffness", kSpring, Bounds::positive());
     for (const auto& p : g->triple_list("legs", kLength)) gc.legs_b.emplace_back(p[0], p[1], p[2]);
+    if (gc.legs_b.empty()) gc.legs_b = fm.vehicle.body.legs_b;
     if (gc.legs_b.empty())
-      g->fail("legs", "give the leg-tip positions in F_b as a list of [x, y, z] (the leg-tip "
-                      "geometry is not reported in the dissertation)");
+      g->fail("legs", "give the leg-tip positions in F_b as a list of [x, y, z], here or as the "
+                      "vehicle's body.legs (the leg-tip geometry is not reported in the "
+                      "dissertation)");
     const Mat3 R0 = mav::euler_chart(mc.q0.segment<3>(mav::kPhiB), Vec3::Zero()).R_b;
     for (const Vec3& p : gc.legs_b) gc.ground.push_back(mc.q0.x() + (R0.transpose() * p).x());
     g->finish();
@@ -245,8 +332,20 @@ MavCase load_mav_case(const std::string& file,
 
   if (auto d = root.optional_child("dynamics")) parse_dynamics(*d, fm);
 
+  // A load balance: the body held where `initial` puts it (Sec. 3.8.2's body-fixed runs).
+  fm.clamped = root.boolean_or("clamped", false);
+  if (fm.clamped) {
+    if (fm.reduction != mav::Reduction::kFull)
+      root.fail("clamped", "a clamped vehicle uses the full model's wing rows (dynamics.model: full)");
+    if (fm.attitude == mav::Attitude::kQuaternion)
+      root.fail("clamped", "a clamped vehicle uses Euler or dual Euler angles (attitude)");
+    if (fm.ground) root.fail("clamped", "a clamped vehicle does not touch the ground: remove 'ground'");
+    if (mc.qd0.head<6>().norm() > 0)
+      root.fail("clamped", "a clamped body is at rest: remove initial.velocity and the attitude rates");
+  }
+
   const Node time = root.child("time");
-  const TimeSpec ts = parse_time(time, fm.flap.frequency(), 100.0);  // ~100 samples per cycle
+  const TimeSpec ts = parse_time(time, mav::flap_frequency(fm), 100.0);  // ~100 samples a cycle
   mc.t_end = ts.t_end;
   mc.steps = ts.steps;
   using integrate::Scheme;
@@ -259,9 +358,9 @@ MavCase load_mav_case(const std::string& file,
                             "quaternion, lag the added mass or sample a controller; use rk4");
   }
   if (fm.reduction == mav::Reduction::kTimeAveraged) {
-    if (!(fm.flap.frequency() > 0))
+    if (!(mav::flap_frequency(fm) > 0))
       root.fail("dynamics", "the time-averaged model needs a periodic flapping profile");
-    const double dt_out = fm.averaging.outer_periods / fm.flap.frequency();
+    const double dt_out = fm.averaging.outer_periods / mav::flap_frequency(fm);
     const double n = mc.t_end / dt_out;
     if (n < 1 - 1e-9) time.fail("end", fmt::format("shorter than one outer step of the time-averaged "
                                                    "model ({:g} s)", dt_out));

@@ -43,9 +43,16 @@ YAML::Node load_yaml(const std::string& file,
                      const std::map<std::string, std::string>& overrides) {
   std::ifstream in(file);
   if (!in) throw ConfigError(fmt::format("{}: cannot open case file", file));
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_yaml_text(text.str(), file, overrides);
+}
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& file,
+                          const std::map<std::string, std::string>& overrides) {
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("{}:{}:{}: malformed YAML: {}", file, e.mark.line + 1,
                                   e.mark.column + 1, e.msg));
@@ -116,6 +123,10 @@ YAML::Node Node::get(const std::string& key) const {
   used_.insert(key);
   if (!yaml_.IsMap()) return YAML::Node();
   return yaml_[key];
+}
+
+bool Node::is_section(const std::string& key) const {
+  return yaml_.IsMap() && yaml_[key].IsMap();
 }
 
 bool Node::has(const std::string& key) const {

@@ -58,6 +58,8 @@ class Node {
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
   bool has(const std::string& key) const;
+  /// True if child `key` is a mapping (a section), false for a scalar, a list or nothing.
+  bool is_section(const std::string& key) const;
   Node child(const std::string& key) const;
   std::optional<Node> optional_child(const std::string& key) const;
 
@@ -106,6 +108,9 @@ class Node {
 /// Loads a YAML case file and applies `--set key=value` overrides (dotted keys).
 /// Throws ConfigError naming the file and line for malformed YAML or a bad override.
 YAML::Node load_yaml(const std::string& file, const std::map<std::string, std::string>& overrides);
+/// The same for YAML text; `file` names it in messages.
+YAML::Node load_yaml_text(const std::string& text, const std::string& file,
+                          const std::map<std::string, std::string>& overrides);
 
 /// Splits "a.b=value" into key and value; throws ConfigError if there is no '='.
 std::pair<std::string, std::string> split_override(const std::string& text);

@@ -24,7 +24,7 @@ std::string resolve_path(const std::string& base_dir, const std::string& f) {
 }
 
 double parse_fluid_density(const Node& root, const std::shared_ptr<const Source>& source,
-                           Resolved* resolved) {
+                           Resolved* resolved, std::array<double, 3>* velocity) {
   // Air or water defaults (spec §0.1), density overridable.
   const Node fluid = root.has("fluid") ? root.child("fluid")
                                        : Node(YAML::Node(YAML::NodeType::Map), source, "fluid", resolved);
@@ -32,6 +32,12 @@ double parse_fluid_density(const Node& root, const std::shared_ptr<const Source>
   const double rho = fluid.quantity_or(
       "density", kDensity, medium == "air" ? constants::rho_air : constants::rho_water,
       Bounds::positive());
+  if (fluid.has("velocity") && velocity == nullptr)
+    fluid.fail("velocity", "a uniform incoming flow is a vehicle-case (flapsim mav) setting");
+  if (velocity != nullptr) {
+    const auto v = fluid.vector_or("velocity", Dimension{"m/s"}, 3, {0.0, 0.0, 0.0});
+    *velocity = {v[0], v[1], v[2]};
+  }
   fluid.finish();
   return rho;
 }

@@ -2,6 +2,7 @@
 /// @file
 /// Case-file sections shared by the single-wing and the vehicle cases.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,8 +19,10 @@ namespace flapsim::config {
 std::string resolve_path(const std::string& base_dir, const std::string& file);
 
 /// `fluid:` (medium air | water, density) -> density [kg/m^3]; the section is optional.
+/// With `velocity` non-null the section may also give the uniform incoming flow
+/// `velocity: [U_x, U_y, U_z]` (F0, default at rest); elsewhere that key is an error.
 double parse_fluid_density(const Node& root, const std::shared_ptr<const Source>& source,
-                           Resolved* resolved);
+                           Resolved* resolved, std::array<double, 3>* velocity = nullptr);
 
 /// Profile (type: sinusoid | fourier | table).
 control::Profile parse_profile(const Node& node, const std::string& base_dir);

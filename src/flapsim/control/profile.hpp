@@ -27,6 +27,7 @@ struct Sinusoid {
   double bias = 0;
   double drift_rate = 0;                                   ///< a_0 [rad/s]
   double drift_end = std::numeric_limits<double>::infinity();  ///< t_c [s]
+  bool operator==(const Sinusoid&) const = default;
 };
 
 /// angle(t) = a0 + sum_k [a_k cos(2 pi k f t) + b_k sin(2 pi k f t)], k = 1..n.
@@ -35,6 +36,7 @@ struct FourierSeries {
   double a0 = 0;
   std::vector<double> cos_coeffs;  ///< a_1..a_n
   std::vector<double> sin_coeffs;  ///< b_1..b_n
+  bool operator==(const FourierSeries&) const = default;
 };
 
 /// Samples (t_i, angle_i) interpolated by a cubic spline (GSL): periodic when the table is one

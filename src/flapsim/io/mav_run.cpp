@@ -12,7 +12,7 @@ namespace flapsim::io {
 
 using namespace mav;
 
-std::vector<std::string> flight_columns(bool controlled) {
+std::vector<std::string> flight_columns(bool controlled, bool clamped) {
   std::vector<std::string> c = {"t[s]", "x_b[m]", "y_b[m]", "z_b[m]",
                                 // spec §2.1: roll ψ_b about z0', pitch θ_b, yaw φ_b about x_b
                                 "roll_b[rad]", "pitch_b[rad]", "yaw_b[rad]",
@@ -34,10 +34,14 @@ std::vector<std::string> flight_columns(bool controlled) {
     for (const char* n : {"flap_amplitude_1[rad]", "flap_bias_1[rad]", "flap_amplitude_2[rad]",
                           "flap_bias_2[rad]"})
       c.push_back(n);
+  if (clamped) {
+    for (const char* ax : {"x0", "y0", "z0"}) c.push_back(std::string("clamp_force_") + ax + "[N]");
+    for (const char* ax : {"x_b", "y_b", "z_b"}) c.push_back(std::string("clamp_moment_") + ax + "[N*m]");
+  }
   return c;
 }
 
-void flight_values(const FlightSample& s, bool controlled, std::vector<double>& v) {
+void flight_values(const FlightSample& s, bool controlled, bool clamped, std::vector<double>& v) {
   v.clear();
   v.push_back(s.t);
   // q order is [x, y, z, φ_b, θ_b, ψ_b, ...]; columns list roll (ψ_b), pitch, yaw (φ_b).
@@ -68,6 +72,10 @@ void flight_values(const FlightSample& s, bool controlled, std::vector<double>& 
       v.push_back(s.amplitude[i]);
       v.push_back(s.bias[i]);
     }
+  if (clamped) {
+    for (int a = 0; a < 3; ++a) v.push_back(s.clamp_force_0[a]);
+    for (int a = 0; a < 3; ++a) v.push_back(s.clamp_moment_b[a]);
+  }
 }
 
 void FlightStatistics::add(const FlightSample& s) {
@@ -81,6 +89,10 @@ void FlightStatistics::add(const FlightSample& s) {
     work_ += last_.mean_drive_power ? (s.t - last_.t) * *last_.mean_drive_power
                                     : 0.5 * (s.t - last_.t) * (power + prev_power_);
     impulse_ += 0.5 * (s.t - last_.t) * (fx + prev_fx_);
+    Eigen::Matrix<double, 6, 1> c, c_prev;
+    c << s.clamp_force_0, s.clamp_moment_b;
+    c_prev << last_.clamp_force_0, last_.clamp_moment_b;
+    clamp_impulse_ += 0.5 * (s.t - last_.t) * (c + c_prev);
   }
   first_ = false;
   prev_power_ = power;
@@ -102,6 +114,12 @@ std::map<std::string, double> FlightStatistics::finish() const {
     const double weight =
         (vehicle_.body.mass + vehicle_.wings[0].mass + vehicle_.wings[1].mass) * vehicle_.gravity;
     if (weight > 0) r["mean_wing_vertical_force_over_weight"] = impulse_ / span / weight;
+    if (clamp_impulse_.norm() > 0) {
+      const char* names[] = {"mean_clamp_force_x0[N]", "mean_clamp_force_y0[N]", "mean_clamp_force_z0[N]",
+                             "mean_clamp_moment_x_b[N*m]", "mean_clamp_moment_y_b[N*m]",
+                             "mean_clamp_moment_z_b[N*m]"};
+      for (int a = 0; a < 6; ++a) r[names[a]] = clamp_impulse_[a] / span;
+    }
   }
   return r;
 }
@@ -124,14 +142,14 @@ std::map<std::string, double> run_mav_case(const config::MavCase& mc, const std:
   summary("running", "", nullptr);
   FlightStatistics stats(mc.model.vehicle);
   {
-    const bool controlled = mc.model.controller.has_value();
-    CsvRecorder csv(dir + "/timeseries.csv", flight_columns(controlled));
+    const bool controlled = mc.model.controller.has_value(), clamped = mc.model.clamped;
+    CsvRecorder csv(dir + "/timeseries.csv", flight_columns(controlled, clamped));
     std::vector<double> row;
     try {
       simulate_flight(
           mc.model, mc.q0, mc.qd0, mc.t_end, mc.steps,
           [&](const FlightSample& s) {
-            flight_values(s, controlled, row);
+            flight_values(s, controlled, clamped, row);
             csv.write(row);
             stats.add(s);
           },

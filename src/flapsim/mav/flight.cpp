@@ -19,9 +19,9 @@ const double kSwitch = 1.0 / std::sqrt(2.0);  // |cos θ_b| below which the othe
 
 // Prescribed flap angles at t into q, q̇ (φ_1 = -φ̂_1, φ_2 = +φ̂_2, spec §0.3).
 void set_flaps(const FlapCommander& cmd, double t, FullState& s) {
-  // Without a controller both wings follow the one profile: evaluate it once.
+  // Both wings on one profile (symmetric flapping, no controller): evaluate it once.
   const std::optional<control::AngleSample> shared =
-      cmd.active() ? std::nullopt : std::optional(cmd.command(0, t));
+      cmd.shared() ? std::optional(cmd.command(0, t)) : std::nullopt;
   for (int i = 0; i < 2; ++i) {
     const control::AngleSample phi = shared ? *shared : cmd.command(i, t);
     const double sigma = i == 0 ? -1.0 : 1.0;
@@ -44,7 +44,7 @@ void total_equations(const FlightModel& fm, const FullState& s, const Kinematics
 
 FlightLoads loads_at(const FlightModel& fm, const FullState& s, const Kinematics& k, double t,
                      bool report_rows) {
-  FlightLoads L = flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, fm.flap.frequency()}, t,
+  FlightLoads L = flight_loads(fm.vehicle, fm.aero, k, s.qd, {&fm.flap, std::nullopt}, t,
                                report_rows);
   if (fm.ground) {
     const auto [f, tau] = ground_loads(*fm.ground, s.q.head<3>(), k.R_b);
@@ -95,12 +95,32 @@ Vec3 euler_rates(const Vec3& Th, const Vec3& omega_b) {
   return body_rate_map(T[0], T[1]).inverse() * omega_b;
 }
 
-FlapCommander::FlapCommander(const FlightModel& m) : profile_(&m.flap) {
+double flap_frequency(const FlightModel& m) {
+  const double f1 = m.flap[0].frequency(), f2 = m.flap[1].frequency();
+  if (!(f1 > 0) || !(f2 > 0)) return 0.0;
+  if (std::abs(f1 - f2) <= 1e-12 * f1) return f1;
+  for (int q = 1; q <= 64; ++q) {  // f1 / f2 = p / q: the motion repeats every p / f1 = q / f2
+    const double p = f1 / f2 * q;
+    if (std::abs(p - std::round(p)) < 1e-9 * p && std::round(p) <= 64) return f1 / std::round(p);
+  }
+  return 0.0;
+}
+
+FlapCommander::FlapCommander(const FlightModel& m) : profiles_(&m.flap) {
   if (m.controller) ctrl_.emplace(*m.controller);
+  // Equal sinusoids or Fourier series (tables are evaluated per wing).
+  const auto& a = m.flap[0].kind();
+  const auto& b = m.flap[1].kind();
+  const bool same = a.index() == b.index() &&
+                    ((std::holds_alternative<control::Sinusoid>(a) &&
+                      std::get<control::Sinusoid>(a) == std::get<control::Sinusoid>(b)) ||
+                     (std::holds_alternative<control::FourierSeries>(a) &&
+                      std::get<control::FourierSeries>(a) == std::get<control::FourierSeries>(b)));
+  shared_ = !ctrl_ && same;
 }
 
 control::AngleSample FlapCommander::command(int wing, double t) const {
-  return ctrl_ ? ctrl_->command(wing, t) : profile_->evaluate(t);
+  return ctrl_ ? ctrl_->command(wing, t) : (*profiles_)[static_cast<std::size_t>(wing)].evaluate(t);
 }
 
 void FlapCommander::observe(double t, const Vec3& position, const Mat3& R_b, const Vec3& velocity,
@@ -115,6 +135,8 @@ void FlapCommander::observe(double t, const Vec3& position, const Mat3& R_b, con
 
 FlightDynamics::FlightDynamics(const FlightModel& model)
     : model_(model), massless_(without_wing_inertia(model.vehicle)), commander_(model) {
+  if (model.clamped && model.reduction != Reduction::kFull)
+    throw Error("a clamped vehicle uses the full model's wing rows (dynamics.model: full)");
   if (model.reduction == Reduction::kMasslessWing && model.coupling == AddedMassCoupling::kLagged)
     throw Error("the massless-wing models need the strongly coupled added mass (3.54)");
   if (model.reduction == Reduction::kMasslessWing && model.attitude == Attitude::kQuaternion)
@@ -152,7 +174,7 @@ PrescribedFlapAccel FlightDynamics::accelerations(const FullState& s, const Kine
   Mat10 M;
   Vec10 h;
   total_equations(model_, s, k, L, qdd_lag_, M, h);
-  return solve_prescribed_flaps(M, h, s.phi_ddot);
+  return model_.clamped ? solve_clamped_body(M, h, s.phi_ddot) : solve_prescribed_flaps(M, h, s.phi_ddot);
 }
 
 FlightDynamics::State FlightDynamics::pack(const State& y, const Vec10& qdd) const {
@@ -319,6 +341,10 @@ FlightSample make_sample(const Dyn& dyn, const FlightModel& model, double t,
   if constexpr (std::is_same_v<Dyn, QuaternionFlightDynamics>) acc = dyn.accelerations(f, k, s.loads, y);
   else acc = dyn.accelerations(t, y, s.loads);
   s.drive_torque = acc.drive_torque;
+  if (model.clamped) {  // τ_b from the attitude rows' generalized force Gᵀ τ_b
+    s.clamp_force_0 = acc.body_reaction.head<3>();
+    s.clamp_moment_b = k.T_b.transpose().partialPivLu().solve(Vec3(acc.body_reaction.tail<3>()));
+  }
   s.omega_b = k.omega_b;
   s.kinetic = kinetic_energy(model.vehicle, k, f.qd);
   s.potential = potential_energy(model.vehicle, k, f.q);
@@ -354,6 +380,7 @@ void simulate_flight(const FlightModel& model, const Vec10& q0, const Vec10& qd0
     return;
   }
   if (model.attitude == Attitude::kQuaternion) {
+    if (model.clamped) throw Error("a clamped vehicle uses Euler or dual Euler angles");
     QuaternionFlightDynamics dyn(model);
     const BodyChart c = euler_chart(q0.segment<3>(kPhiB), qd0.segment<3>(kPhiB));
     const Eigen::Quaterniond uq(c.R_b.transpose());

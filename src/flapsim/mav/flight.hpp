@@ -73,8 +73,10 @@ std::pair<Vec3, Vec3> ground_loads(const GroundContact& g, const Vec3& r_b, cons
 struct FlightModel {
   MavModel vehicle;
   FlightAero aero;
-  /// Commanded flap angle φ̂(t) of both wings (kinematic φ_i = σ_i φ̂, spec §0.3).
-  control::Profile flap{control::Sinusoid{}};
+  /// Commanded flap angle φ̂_i(t) of each wing, [0] = wing 1 (left) (kinematic φ_1 = -φ̂_1,
+  /// φ_2 = +φ̂_2, spec §0.3); the same profile twice for symmetric flapping.
+  std::array<control::Profile, 2> flap{control::Profile{control::Sinusoid{}},
+                                       control::Profile{control::Sinusoid{}}};
   wing::HingeLimit bending;  ///< extra bending torque (3.59) on both pitch rows (kStiffness or kNone)
   AddedMassCoupling coupling = AddedMassCoupling::kStrong;
   Attitude attitude = Attitude::kDualEuler;
@@ -84,7 +86,15 @@ struct FlightModel {
   Reduction reduction = Reduction::kFull;
   WingUpdate wing_update = WingUpdate::kModel2;  ///< for kMasslessWing
   TimeAveraging averaging;                       ///< for kTimeAveraged
+  /// The body held at its initial pose (a load balance): the wings flap and pitch on the full
+  /// model's wing rows with q̈_b = 0; the body rows give the clamp's reaction. kFull only.
+  bool clamped = false;
 };
+
+/// The frequency at which the flapping as a whole repeats [Hz]: the wings' common frequency, or
+/// for different ones their greatest common divisor (100 and 50 Hz: 50 Hz) where their ratio is
+/// a fraction p/q with p, q <= 64; 0 where the flapping is not periodic.
+double flap_frequency(const FlightModel& m);
 
 /// The commanded flap angles of both wings: the model's profile, or its controller's output.
 class FlapCommander {
@@ -95,10 +105,13 @@ class FlapCommander {
   void observe(double t, const Vec3& position, const Mat3& R_b, const Vec3& velocity,
                const Vec3& omega_b);
   bool active() const { return ctrl_.has_value(); }
+  /// True when both wings follow one profile (no controller, equal profiles).
+  bool shared() const { return shared_; }
   const std::optional<control::FlapController>& controller() const { return ctrl_; }
 
  private:
-  const control::Profile* profile_;
+  const std::array<control::Profile, 2>* profiles_;
+  bool shared_ = false;
   std::optional<control::FlapController> ctrl_;
 };
 
@@ -220,6 +233,9 @@ struct FlightSample {
   /// Time-averaged model: the drive power averaged over the outer step this sample starts
   /// (its instantaneous power at t says nothing about the period's).
   std::optional<double> mean_drive_power;
+  /// Clamped vehicle: the force (F0) and the moment about the CoM (F_b) the clamp applies on
+  /// the body; zero in free flight.
+  Vec3 clamp_force_0 = Vec3::Zero(), clamp_moment_b = Vec3::Zero();
 };
 
 /// Fills the output attitude of a sample (first Euler set and its rates) from R_b and ω_b.

@@ -18,7 +18,7 @@ void wing_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   const double sigma = i == 0 ? -1.0 : 1.0;  // wing 1 is the left wing (spec §0.3)
   const Mat3 W = k.R_w[i] * k.R_b;           // F0 -> F_i
   // Root velocity and its q̈ = 0 acceleration (3.47c), (3.48), in F_i, with the corrections (3.49).
-  const Vec3 v_root_0 = k.Jv_root[i] * qd;
+  const Vec3 v_root_0 = k.Jv_root[i] * qd - a.freestream_0;  // relative to the incoming flow
   const Vec3& wb = k.omega_b;
   const Vec3 a0_root_0 =
       k.R_b.transpose() * (k.alpha0_b.cross(w.root_b) + wb.cross(wb.cross(w.root_b)));
@@ -70,32 +70,40 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
                 const FlapCommand& flap, double t, bool report_rows, FlightLoads& out) {
   const BodyAero& b = a.body;
   const double rho = a.density;
-  const Vec3 v_b = k.R_b * qd.segment<3>(kXb);  // body velocity in F_b
+  const Vec3 v_b = k.R_b * (qd.segment<3>(kXb) - a.freestream_0);  // relative to U∞, in F_b
   const Vec3& w = k.omega_b;
   const double dl = b.length / b.elements;
   using Row = Eigen::Matrix<double, 1, 10>;
   const Row vrow = (k.R_b * k.Jv_b).row(2);  // z_b velocity of the CoM per q̇
   const Row wrow = k.Jw_b.row(1);            // ω_y per q̇
   // Induced flow (3.51): the critical-point velocity once, its decay per element (3.51b).
-  double vc = 0, vc_dot = 0;
-  if (b.induced && flap.profile != nullptr) {
+  // Each wing's own flapping drives its share (the same for symmetric flapping).
+  std::array<double, 2> vc{}, vc_dot{};
+  if (b.induced && flap.profiles != nullptr) {
     const auto& ind = *b.induced;
-    const double dt_phi = flap.frequency > 0 ? ind.phase_lag / (2 * pi * flap.frequency) : 0.0;
-    const control::AngleSample ph = flap.profile->evaluate(t - dt_phi);
-    const double c = std::cos(ph.value), s = std::sin(ph.value), ct = std::cos(ind.theta_c);
-    vc = ph.rate * ind.r_c * ct * c;
-    vc_dot = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * ct;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const control::Profile& prof = (*flap.profiles)[i];
+      const double f = flap.frequency.value_or(prof.frequency());
+      const double dt_phi = f > 0 ? ind.phase_lag / (2 * pi * f) : 0.0;
+      const control::AngleSample ph = prof.evaluate(t - dt_phi);
+      const double c = std::cos(ph.value), s = std::sin(ph.value), ct = std::cos(ind.theta_c);
+      vc[i] = ph.rate * ind.r_c * ct * c;
+      vc_dot[i] = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * ct;
+    }
   }
   double F = 0, tau_y = 0, s0 = 0, s1 = 0, s2 = 0;
   for (int e = 0; e < b.elements; ++e) {
     const double l = -(b.length - b.head_to_com) + (e + 0.5) * dl;
-    double decay = 0;
+    double v_ind = 0, a_ind = 0;
     if (b.induced)
-      for (int i = 0; i < 2; ++i)  // not clipped when negative (spec: ambiguous)
-        decay += 1 - b.induced->c_loc * std::abs(l - m.wings[i].root_b.x()) / b.length;
+      for (std::size_t i = 0; i < 2; ++i) {  // not clipped when negative (spec: ambiguous)
+        const double decay = 1 - b.induced->c_loc * std::abs(l - m.wings[i].root_b.x()) / b.length;
+        v_ind += vc[i] * decay;
+        a_ind += vc_dot[i] * decay;
+      }
     // (3.50b,c): normal velocity relative to the air (3.52); acceleration at q̈ = 0.
-    const double v_n = v_b.z() - w.y() * l - vc * decay;
-    const double a0_n = w.z() * w.x() * l - k.alpha0_b.y() * l - vc_dot * decay;
+    const double v_n = v_b.z() - w.y() * l - v_ind;
+    const double a0_n = w.z() * w.x() * l - k.alpha0_b.y() * l - a_ind;
     const double dF = -(0.5 * rho * b.C_d * std::abs(v_n) * v_n * b.diameter +
                         0.25 * pi * rho * b.C_a * a0_n * b.diameter * b.diameter) * dl;  // (3.50a)
     F += dF;

@@ -46,12 +46,16 @@ struct FlightAero {
   bool buoyancy = false;
   double displaced_volume = 0;          ///< [m^3], for buoyancy (3.53)
   double density = 1.2;                 ///< fluid density [kg/m^3]
+  /// Uniform incoming flow U∞ in F0 [m/s] (Fig. 3.10): the loads see the vehicle's velocity
+  /// relative to it (steady, so the added mass is unchanged).
+  Vec3 freestream_0 = Vec3::Zero();
 };
 
-/// Commanded flap angle φ̂_i (same profile for both wings, §0.3): needed by the induced flow.
+/// Commanded flap angles φ̂_i of both wings ([0] = wing 1, §0.3): needed by the induced flow.
 struct FlapCommand {
-  const control::Profile* profile = nullptr;
-  double frequency = 0;
+  const std::array<control::Profile, 2>* profiles = nullptr;
+  /// The frequency that turns the phase lag 2π f Δt_φ into Δt_φ; default each profile's own.
+  std::optional<double> frequency;
 };
 
 /// Loads at q̈ = 0 (for the generalized forces) and the added-mass matrix.

@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
+
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::mav {
@@ -25,58 +27,73 @@ void check_inertia(const Mat3& J, const std::string& what) {
                                   what, p(0), p(1), p(2)));
 }
 
-// Appendix B values are in mg, mm: convert.
-constexpr double mg = 1e-6, mm = 1e-3, mgmm2 = 1e-12, uNm = 1e-6;
+const char* wing_part(int i) { return i == 0 ? "wings.left" : "wings.right"; }
 
-Mat3 sym(double j11, double j12, double j13, double j22, double j23, double j33) {
-  Mat3 J;
-  J << j11, j12, j13, j12, j22, j23, j13, j23, j33;
-  return J * mgmm2;
+// The CoM of a wing lies over its planform: at a span station of the wing and between that
+// station's leading and trailing edges (F_i: x toward the LE, y along the hinge, the left wing
+// spanning y < 0).
+void check_com_over_planform(const WingParams& w, int i) {
+  const aero::Planform& p = w.planform;
+  if (!(p.span() > 0)) return;
+  const double r = i == 0 ? -w.com_i.y() : w.com_i.y();  // outboard span coordinate
+  const double xi = -w.com_i.x();                         // toward the TE from the hinge
+  constexpr double tol = 1e-9;                            // [m]
+  if (r < p.root_station() - tol || r > p.span() + tol)
+    throw ConfigError(fmt::format("{}: the CoM is {:.4g} mm outboard of the root, outside the "
+                                  "planform's span ({:.4g}..{:.4g} mm)",
+                                  wing_part(i), r * 1e3, p.root_station() * 1e3, p.span() * 1e3));
+  const aero::Section s = p.section(r);
+  if (xi < s.xi_le - tol || xi > s.xi_te + tol)
+    throw ConfigError(fmt::format("{}: the CoM is {:.4g} mm behind the hinge at {:.4g} mm span, "
+                                  "off the planform's chord there ({:.4g}..{:.4g} mm)",
+                                  wing_part(i), xi * 1e3, r * 1e3, s.xi_le * 1e3, s.xi_te * 1e3));
 }
 
-// Wing 1 (left) from Table A.2; the right wing is its mirror image M J M, M = diag(1, -1, 1).
-std::array<WingParams, 2> mirrored_wings(double m, const Mat3& J1, const Vec3& root1,
-                                         const Vec3& com1, double k) {
-  const Mat3 M = Vec3(1, -1, 1).asDiagonal();
-  WingParams w1{m, J1, root1, com1, k};
-  WingParams w2{m, M * J1 * M, M * root1, M * com1, k};
-  return {w1, w2};
+// The wing roots sit on the body's surface or outside it, wing 1 on the left (spec §0.3).
+void check_root(const BodyParams& b, const WingParams& w, int i) {
+  const Vec3& r = w.root_b;
+  if ((i == 0 && r.y() > 0) || (i == 1 && r.y() < 0))
+    throw ConfigError(fmt::format("{}: root at y_b = {:.4g} mm is on the {} side (wing 1 is the "
+                                  "left wing, y_b < 0)",
+                                  wing_part(i), r.y() * 1e3, r.y() > 0 ? "right" : "left"));
+  if (!(b.diameter > 0) || !(b.length > 0)) return;
+  const double radial = std::hypot(r.y(), r.z());
+  const bool along = r.x() > -(b.length - b.head_to_com) && r.x() < b.head_to_com;
+  if (along && radial < 0.5 * b.diameter * (1 - 1e-9))
+    throw ConfigError(fmt::format("{}: root at [{:.4g}, {:.4g}, {:.4g}] mm lies inside the body "
+                                  "(a cylinder of diameter {:.4g} mm, {:.4g} mm from the axis)",
+                                  wing_part(i), r.x() * 1e3, r.y() * 1e3, r.z() * 1e3,
+                                  b.diameter * 1e3, radial * 1e3));
 }
 
 }  // namespace
 
+WingParams mirrored(const WingParams& w) {
+  const Mat3 M = Vec3(1, -1, 1).asDiagonal();
+  WingParams o = w;
+  o.inertia = M * w.inertia * M;
+  o.root_b = M * w.root_b;
+  o.com_i = M * w.com_i;
+  return o;
+}
+
+Mat3 inertia_about_com(const Mat3& J_about_point, double mass, const Vec3& c) {
+  return J_about_point - mass * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+}
+
 void validate(const MavModel& m) {
-  if (!(m.body.mass > 0)) throw ConfigError("mav: body mass must be positive");
-  check_inertia(m.body.inertia, "mav.body");
+  if (!(m.body.mass > 0)) throw ConfigError("body: mass must be positive");
+  check_inertia(m.body.inertia, "body");
   for (int i = 0; i < 2; ++i) {
     const auto& w = m.wings[i];
-    const std::string name = fmt::format("mav.wing{}", i + 1);
+    const std::string name = wing_part(i);
     if (!(w.mass > 0)) throw ConfigError(name + ": mass must be positive");
     check_inertia(w.inertia, name);
     if (w.hinge_stiffness < 0) throw ConfigError(name + ": hinge stiffness must be >= 0");
+    check_com_over_planform(w, i);
+    check_root(m.body, w, i);
   }
-  if (!(m.gravity >= 0)) throw ConfigError("mav: gravity must be >= 0");
-}
-
-MavModel mav_preset(const std::string& name) {
-  MavModel m;
-  m.name = name;
-  if (name == "MAV_I") {
-    m.body = {60.0 * mg, sym(215.553, 0, 0, 4443.85, 0, 4443.85), 27.3 * mm, 14.5 * mm};  // A.4, A.3
-    m.wings = mirrored_wings(1.192 * mg, sym(16.989, -0.261, 0, 1.268, 0, 18.254),  // Table A.2
-                             Vec3(6.554, -2.5, 0.0) * mm,                         // Table A.3
-                             Vec3(-0.2841, -6.902, 0) * mm,                       // Table A.1
-                             1.5 * uNm);                                          // Table 2.4
-  } else if (name == "MAV_II") {
-    m.body = {69.0 * mg, sym(67.0, 0, 21.3, 1272.3, 0, 1286.3), 14.0 * mm, 9.0 * mm};
-    m.wings = mirrored_wings(1.09 * mg, sym(17.02, -0.31, 0, 2.16, 0, 19.13),
-                             Vec3(8.15, -1.235, -0.1) * mm, Vec3(-0.837, -6.041, 0) * mm,
-                             2.44 * uNm);  // Table 3.2
-  } else {
-    throw ConfigError(fmt::format("unknown MAV preset '{}' (known: MAV_I, MAV_II)", name));
-  }
-  validate(m);
-  return m;
+  if (!(m.gravity >= 0)) throw ConfigError("gravity must be >= 0");
 }
 
 }  // namespace flapsim::mav

@@ -9,7 +9,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
+#include "flapsim/aero/planform.hpp"
 #include "flapsim/core/rotation.hpp"
 
 namespace flapsim::mav {
@@ -20,6 +22,10 @@ struct BodyParams {
   Mat3 inertia = Mat3::Zero();  ///< about the CoM, in F_b [kg m^2] (tensor entries)
   double length = 0;            ///< l_b: overall length along x_b [m] (Table A.3)
   double head_to_com = 0;       ///< l_c: head to CoM [m] (Table A.3; spec: ambiguous, adopted)
+  /// Diameter of the cylinder that stands for the body [m]: the Morison model's d_e (3.50),
+  /// the displaced volume, and the check that the wing roots lie outside the body.
+  double diameter = 0;
+  std::vector<Vec3> legs_b;     ///< leg-tip positions in F_b from the CoM [m] (ground, 3.60)
 };
 
 /// One wing: rigid, hinged at its root to the body.
@@ -29,7 +35,15 @@ struct WingParams {
   Vec3 root_b = Vec3::Zero();      ///< r_r,i: root position in F_b, from the body CoM [m]
   Vec3 com_i = Vec3::Zero();       ///< r_c,i: wing CoM relative to the root, in F_i [m]
   double hinge_stiffness = 0;      ///< k_h [N m/rad]
+  /// The wing's shape, span outward from the root (the QS tier's planform: one definition for
+  /// the inertia checks and the blade elements). Empty (span 0) where a test builds a model
+  /// without one.
+  aero::Planform planform;
 };
+
+/// The other side's wing: the mirror image across the body's x_b-z_b plane, M = diag(1, -1, 1)
+/// applied to the root, the CoM and (as M J M) the inertia (spec §0.3).
+WingParams mirrored(const WingParams& w);
 
 /// Body, wings and gravity.
 struct MavModel {
@@ -39,11 +53,15 @@ struct MavModel {
   double gravity = 9.81;            ///< [m/s^2], along -x0 (spec/cases.md §0)
 };
 
-/// Throws ConfigError if a mass is not positive, an inertia matrix is not symmetric positive
-/// definite or violates the triangle inequality, or a hinge stiffness is negative.
+/// Physical consistency of a vehicle. Throws ConfigError whose message starts with the part at
+/// fault ("body", "wings.left", "wings.right") if a mass is not positive, an inertia matrix is not
+/// symmetric positive definite or violates the triangle inequality, a hinge stiffness is
+/// negative, a wing's CoM lies outside its planform, a root lies inside the body's cylinder or
+/// on the wrong side (wing 1 at y_b < 0), or gravity is negative.
 void validate(const MavModel& m);
 
-/// The vehicles of Appendix B with the hinge stiffness of Table 2.4 (MAV I) / Table 3.2 (MAV II).
-MavModel mav_preset(const std::string& name);
+/// Inertia tensor about the CoM from the one about a point at `com` from the CoM's frame origin
+/// (parallel-axis theorem, J_o = J_c + m (|c|² I - c cᵀ)).
+Mat3 inertia_about_com(const Mat3& J_about_point, double mass, const Vec3& com_from_point);
 
 }  // namespace flapsim::mav

@@ -219,6 +219,31 @@ PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
   return out;
 }
 
+PrescribedFlapAccel solve_clamped_body(const Mat10& M, const Vec10& h,
+                                       const std::array<double, 2>& phi_ddot) {
+  PrescribedFlapAccel out;
+  out.qdd.setZero();
+  for (int i = 0; i < 2; ++i) out.qdd[flap_index(i)] = phi_ddot[static_cast<std::size_t>(i)];
+  // Rows θ_1, θ_2 with q̈_b = 0: M_θθ θ̈ = -(h_θ + M_θφ φ̈). M_θ1θ2 = 0 for the rigid-body M; the
+  // added mass can couple them, so the 2×2 block is solved whole.
+  Eigen::Matrix2d A;
+  Eigen::Vector2d b;
+  for (int r = 0; r < 2; ++r) {
+    const int i = pitch_index(r);
+    for (int c = 0; c < 2; ++c) A(r, c) = M(i, pitch_index(c));
+    b[r] = -(h[i] + M(i, kPhi1) * phi_ddot[0] + M(i, kPhi2) * phi_ddot[1]);
+  }
+  const Eigen::Vector2d thdd = A.partialPivLu().solve(b);
+  out.qdd[kTheta1] = thdd[0];
+  out.qdd[kTheta2] = thdd[1];
+  for (int i = 0; i < 2; ++i) {
+    const int j = flap_index(i);
+    out.drive_torque[static_cast<std::size_t>(i)] = M.row(j).dot(out.qdd) + h[j];  // (3.26)
+  }
+  out.body_reaction = M.topRows<6>() * out.qdd + h.head<6>();
+  return out;
+}
+
 PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics& k,
                                              const Vec10& q, const std::array<double, 2>& phi_ddot,
                                              const ExternalLoads& loads) {

@@ -110,6 +110,9 @@ Vec10 generalized_forces(const Kinematics& k, const ExternalLoads& loads);
 struct PrescribedFlapAccel {
   Vec10 qdd;
   std::array<double, 2> drive_torque{};
+  /// Generalized force a clamp applies on the body rows (zero in free flight): [force in F0;
+  /// the attitude rows' share, Gᵀ τ_b].
+  Eigen::Matrix<double, 6, 1> body_reaction = Eigen::Matrix<double, 6, 1>::Zero();
 };
 PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics& k,
                                              const Vec10& q, const std::array<double, 2>& phi_ddot,
@@ -120,6 +123,11 @@ PrescribedFlapAccel prescribed_flap_dynamics(const MavModel& m, const Kinematics
 /// torques (3.26) from the flap rows.
 PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
                                            const std::array<double, 2>& phi_ddot);
+
+/// The same with the body clamped (its six coordinates at rest, q̈_b = 0): the two pitch rows
+/// give θ̈_i, the flap rows the drive torques, the body rows the clamp's reaction.
+PrescribedFlapAccel solve_clamped_body(const Mat10& M, const Vec10& h,
+                                       const std::array<double, 2>& phi_ddot);
 
 /// Accelerations with all 10 coordinates free and given flap torques (τ_φ,i on rows φ_i).
 Vec10 free_dynamics(const MavModel& m, const Kinematics& k, const Vec10& q,

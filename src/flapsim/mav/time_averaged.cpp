@@ -36,7 +36,7 @@ FrozenBodyWings::Load FrozenBodyWings::load(double t, const State& w) const {
 FrozenBodyWings::Load FrozenBodyWings::loads(double t, const FullState& s, const Kinematics& k,
                                              bool report_rows) const {
   // Ground contact depends on the body pose alone: the outer step applies it at every stage.
-  return flight_loads(model_.vehicle, model_.aero, k, s.qd, {&model_.flap, model_.flap.frequency()},
+  return flight_loads(model_.vehicle, model_.aero, k, s.qd, {&model_.flap, std::nullopt},
                       t, report_rows);
 }
 
@@ -204,7 +204,7 @@ void simulate_time_averaged(const FlightModel& model, const Vec10& q0, const Vec
                             double t_end, const std::function<void(const FlightSample&)>& sink,
                             const integrate::ProgressFn& progress) {
   const TimeAveraging& ta = model.averaging;
-  const double f = model.flap.frequency();
+  const double f = flap_frequency(model);
   if (!(f > 0)) throw SimulationError("the time-averaged model needs a periodic flapping profile");
   if (ta.outer_periods < 1 || ta.inner_steps < 1)
     throw SimulationError("the time-averaged model needs at least one period and one inner step");
