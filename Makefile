@@ -1,5 +1,5 @@
 # flapsim: the two set-up commands of README.md.
-#   make demo   install dependencies, build, run wing, sweep, vehicle, overset, flow, coupled and calibration cases, write plots
+#   make demo   install dependencies, build, run wing, sweep, optimisation, vehicle, overset, flow, coupled and calibration cases, write plots
 #   make test   install dependencies, build, run the whole test suite
 BUILD     ?= build
 BUILD_TYPE ?= Release
@@ -35,6 +35,10 @@ demo: build
 	  --vary 'hinge.stiffness=1 uN*m/rad,2 uN*m/rad,3 uN*m/rad,4 uN*m/rad' \
 	  --vary 'kinematics.flap.frequency=100 Hz,120 Hz' --out $(DEMO_DIR)/hinge-stiffness-sweep
 	$(FLAPSIM) plot $(DEMO_DIR)/hinge-stiffness-sweep
+	$(FLAPSIM) optimize cases/optimize/mav1_wing_lift_per_power.yaml --out $(DEMO_DIR)/optimize-lift-per-power
+	$(FLAPSIM) plot $(DEMO_DIR)/optimize-lift-per-power
+	$(FLAPSIM) mav cases/mav/mav1_clamped_mixed_frequency.yaml --out $(DEMO_DIR)/mav1-clamped
+	$(FLAPSIM) plot $(DEMO_DIR)/mav1-clamped
 	$(FLAPSIM) mav cases/mav/mav2_underwater_test1.yaml --out $(DEMO_DIR)/mav2-underwater
 	$(FLAPSIM) plot $(DEMO_DIR)/mav2-underwater
 	$(FLAPSIM) mesh assemble cases/cfd/overset_moving_cylinder.yaml --out $(DEMO_DIR)/overset-cylinder

@@ -750,6 +750,66 @@ def calibration_plots(run_dir, out_dir):
         yield save(calibration_figure(h["name"], series, summary), out_dir / f"calibration_{stem[len('fit_'):]}.png")
 
 
+def _number_or_none(text):
+    try:
+        v = float(text)
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def optimize_figure(header, rows, maximize):
+    """Objective per evaluation (feasible filled, infeasible or failed hollow), the best
+    feasible so far, and each variable's path."""
+    col = {name: i for i, name in enumerate(header)}
+    objective = next(name for name in header if name.startswith("objective:"))
+    variables = header[1:col[objective]]
+    evals, values, feasible = [], [], []
+    for line, fields in rows:
+        evals.append(int(fields[col["evaluation[1]"]]))
+        values.append(_number_or_none(fields[col[objective]]))
+        feasible.append(fields[col["feasible"]] == "1")
+    fig, axes = plt.subplots(1 + len(variables), 1, sharex=True,
+                             figsize=(7, 2.6 * (1 + len(variables))), squeeze=False)
+    ax = axes[0][0]
+    ok = [(e, v) for e, v, f in zip(evals, values, feasible) if f and v is not None]
+    bad = [(e, v) for e, v, f in zip(evals, values, feasible) if not f and v is not None]
+    if ok:
+        ax.plot(*zip(*ok), "o", color="C0", label="feasible")
+    if bad:
+        ax.plot(*zip(*bad), "o", mfc="none", color="C3", label="infeasible")
+    best, best_line = None, []
+    for e, v, f in zip(evals, values, feasible):
+        if f and v is not None and (best is None or (v > best if maximize else v < best)):
+            best = v
+        best_line.append(best)
+    ax.step(evals, [b if b is not None else float("nan") for b in best_line], where="post",
+            color="k", lw=1, label="best so far")
+    ax.set_ylabel(display(objective[len("objective:"):]))
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    for k, name in enumerate(variables):
+        a = axes[k + 1][0]
+        path = [_number_or_none(f[col[name]]) for _, f in rows]
+        a.plot(evals, [float("nan") if v is None else v for v in path], ".-", color="C2")
+        a.set_ylabel(display(name))
+        a.grid(alpha=0.3)
+    axes[-1][0].set_xlabel("evaluation")
+    fig.suptitle("Design optimisation")
+    fig.tight_layout()
+    return fig
+
+
+def optimize_plots(run_dir, out_dir):
+    header, rows = read_table(run_dir / "optimize.csv")
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        maximize = "maximize" in summary.get("objective", {})
+    except (OSError, ValueError) as e:
+        raise PlotError(f"{run_dir / 'summary.json'}: {e}") from e
+    yield save(optimize_figure(header, rows, maximize), out_dir / "optimize.png")
+
+
 def save(fig, path):
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -764,6 +824,10 @@ def make_plots(run_dir, out_dir):
         out_dir.mkdir(parents=True, exist_ok=True)
         yield from overset_plots(run_dir, out_dir)
         return
+    if (run_dir / "optimize.csv").is_file():
+        out_dir.mkdir(parents=True, exist_ok=True)
+        yield from optimize_plots(run_dir, out_dir)
+        return
     if (run_dir / "preset.yaml").is_file():
         out_dir.mkdir(parents=True, exist_ok=True)
         yield from calibration_plots(run_dir, out_dir)
@@ -777,7 +841,7 @@ def make_plots(run_dir, out_dir):
         yield from flow_plots(run_dir, out_dir)
         return
     if not (timeseries_csv.is_file() or sweep_csv.is_file()):
-        raise PlotError(f"{run_dir}: none of timeseries.csv, sweep.csv, assembly.csv, residuals.csv, preset.yaml found")
+        raise PlotError(f"{run_dir}: none of timeseries.csv, sweep.csv, assembly.csv, residuals.csv, preset.yaml, optimize.csv found")
 
     series = sweep = None
     if timeseries_csv.is_file():

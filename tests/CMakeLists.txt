@@ -18,7 +18,7 @@ flapsim_test_module(control control/test_profile.cpp)
 flapsim_test_module(aero aero/test_planform.cpp aero/test_qs_wing.cpp)
 flapsim_test_module(integrate integrate/test_convergence.cpp integrate/test_driver.cpp)
 flapsim_test_module(wing wing/test_pitch_dynamics.cpp wing/test_sweep.cpp)
-flapsim_test_module(io io/test_recorder.cpp)
+flapsim_test_module(io io/test_recorder.cpp io/test_optimize.cpp)
 flapsim_test_module(validation validation/test_wing_validation.cpp)
 
 add_subdirectory(cli)

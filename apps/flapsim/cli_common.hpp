@@ -42,6 +42,7 @@ void register_mesh(CLI::App& app);
 void register_cfd(CLI::App& app);
 void register_fsi(CLI::App& app);
 void register_calibrate(CLI::App& app);
+void register_optimize(CLI::App& app);
 
 /// Runs the plotting script on a run or sweep directory; returns its exit status.
 int run_plot_script(const std::string& run_dir, const std::string& out_dir, bool quiet);

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   logger->set_pattern("flapsim: %^%l%$: %v");
   spdlog::set_default_logger(logger);
 
-  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics; meshes, overset grids and flow for the CFD tier; sections coupled to the flow; QS calibration)"};
+  CLI::App app{"flapsim: design flapping-wing micro air vehicles (single wing and whole vehicle, QS aerodynamics; meshes, overset grids and flow for the CFD tier; sections coupled to the flow; QS calibration; design optimisation)"};
   app.set_version_flag("--version", flapsim::io::version());
   app.require_subcommand(1);
   flapsim::cli::register_wing(app);
@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   flapsim::cli::register_cfd(app);
   flapsim::cli::register_fsi(app);
   flapsim::cli::register_calibrate(app);
+  flapsim::cli::register_optimize(app);
   // --quiet lowers the log level before any callback runs.
   app.parse_complete_callback([&app] {
     // The selected subcommand chain (e.g. mesh -> assemble): any level's --quiet counts.

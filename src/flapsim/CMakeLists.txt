@@ -64,6 +64,8 @@ add_library(flapsim
   wing/pitch_dynamics.cpp
   wing/simulate.cpp
   io/sweep.cpp
+  io/optimize.cpp
+  io/optimize_study.cpp
   wing/wing_sample.cpp
 )
 target_include_directories(flapsim PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -71,7 +73,7 @@ target_include_directories(flapsim PRIVATE ${UDUNITS2_INCLUDE_DIR})
 target_compile_definitions(flapsim PRIVATE FLAPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(flapsim
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::headers
-  PRIVATE flapsim_warnings GSL::gsl ${UDUNITS2_LIBRARY} Threads::Threads)
+  PRIVATE flapsim_warnings GSL::gsl ${UDUNITS2_LIBRARY} Threads::Threads NLopt::nlopt)
 # -fno-math-errno: nothing in flapsim reads errno, and without it GCC can neither share sin/cos
 # of the same angle between the rotations of a kinematics evaluation nor vectorise sqrt.
 target_compile_options(flapsim PRIVATE -fno-math-errno)

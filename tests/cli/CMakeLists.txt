@@ -144,6 +144,15 @@ flapsim_cli_test(mav_sweep_writes_table_and_plots 0 [[^$]]
   --check [[grep -q '^| 1uN\*m/rad |' @TMP@/out/sweep.md]]
   --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/sweep.png"
   -- ${FLAPSIM} sweep ${PROJECT_SOURCE_DIR}/cases/mav/mav1_open_loop.yaml --vary vehicle.wing.hinge_stiffness=1uN*m/rad,2uN*m/rad --set time.end=0.01s --quiet --out @TMP@/out)
+# Issue 13: the design study writes its log, one run per evaluation, the best point, and a plot.
+flapsim_cli_test(optimize_study_writes_log_runs_best_and_plot 0 [[^$]]
+  --check [[head -n 1 @TMP@/out/optimize.csv | grep -q '^evaluation\[1\],hinge\.stiffness\[N\*m/rad\],kinematics\.flap\.amplitude\[rad\],objective:mean_lift\[N\]/mean_power\[W\]']]
+  --check [[grep -q '"status": "ok"' @TMP@/out/summary.json && grep -q '"set": "--set hinge.stiffness=' @TMP@/out/summary.json]]
+  --check [[test -s @TMP@/out/evaluations/eval-0001/timeseries.csv]]
+  --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/optimize.png"
+  -- ${FLAPSIM} optimize ${PROJECT_SOURCE_DIR}/cases/optimize/mav1_wing_lift_per_power.yaml --quiet --out @TMP@/out)
+flapsim_cli_test(optimize_unknown_objective_names_the_summary_values 1 [=[not a summary value of this case \(there are: .*mean_lift\[N\]]=]
+  -- ${FLAPSIM} optimize ${PROJECT_SOURCE_DIR}/cases/optimize/mav1_wing_lift_per_power.yaml --set objective.maximize=lyft --out @TMP@/out)
 # Issue 13: a vehicle on a balance writes its clamp columns and means, and plots.
 flapsim_cli_test(mav_clamped_run_writes_the_balance_reading 0 [[^$]]
   --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q 'clamp_force_x0\[N\],clamp_force_y0\[N\],clamp_force_z0\[N\],clamp_moment_x_b\[N\*m\]']]
