@@ -785,14 +785,15 @@ def optimize_figure(header, rows, maximize):
         best_line.append(best)
     ax.step(evals, [b if b is not None else float("nan") for b in best_line], where="post",
             color="k", lw=1, label="best so far")
-    ax.set_ylabel(display(objective[len("objective:"):]))
+    ax.set_ylabel(objective[len("objective:"):].replace("_", " "))
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     for k, name in enumerate(variables):
         a = axes[k + 1][0]
+        factor, unit = display(name)
         path = [_number_or_none(f[col[name]]) for _, f in rows]
-        a.plot(evals, [float("nan") if v is None else v for v in path], ".-", color="C2")
-        a.set_ylabel(display(name))
+        a.plot(evals, [float("nan") if v is None else factor * v for v in path], ".-", color="C2")
+        a.set_ylabel(axis_label(split_name(name)[0], unit))
         a.grid(alpha=0.3)
     axes[-1][0].set_xlabel("evaluation")
     fig.suptitle("Design optimisation")

@@ -112,7 +112,7 @@ flapsim_cli_test(plot_sweep_directory_writes_sweep_png 0 [[^$]]
   --check [[test "$(head -c 4 @TMP@/pngs/sweep.png | tail -c 3)" = PNG]]
   -- ${FLAPSIM} plot @TMP@/sweep --out @TMP@/pngs --quiet)
 flapsim_cli_test(plot_empty_directory_fails 1
-  [[^flapsim plot: .*empty: none of timeseries\.csv, sweep\.csv, assembly\.csv, residuals\.csv, preset\.yaml found]]
+  [[^flapsim plot: .*empty: none of timeseries\.csv, sweep\.csv, assembly\.csv, residuals\.csv, preset\.yaml, optimize\.csv found]]
   --pre [[mkdir @TMP@/empty]]
   --check [[test ! -e @TMP@/empty/plots]]
   -- ${FLAPSIM} plot @TMP@/empty)
