@@ -369,7 +369,10 @@ TEST(MavCase, BadInputIsReportedWithTheKeyAndReason) {
   EXPECT_NE(mav_error({{"aero.wing.spam", "1"}}).find("unknown key 'aero.wing.spam'"), std::string::npos);
   EXPECT_NE(mav_error({{"aero.body.diameter", "3 mg"}}).find("wrong dimension"), std::string::npos);
   EXPECT_NE(mav_error({{"attitude", "matrix"}}).find("attitude: 'matrix' is not one of"), std::string::npos);
-  EXPECT_NE(mav_error({{"time.integrator", "dopri5"}}).find("adaptive scheme"), std::string::npos);
+  EXPECT_NE(mav_error({{"time.integrator", "dopri5"}, {"aero.added_mass", "lagged"}}).find("adaptive scheme"),
+            std::string::npos);
+  EXPECT_NE(mav_error({{"time.integrator", "dopri5"}, {"attitude", "quaternion"}}).find("adaptive scheme"),
+            std::string::npos);
   EXPECT_NE(mav_error({{"ground.leg_stiffness", "1 N/m"}}).find("ground.legs"), std::string::npos);
   EXPECT_NE(mav_error({{"aero.wing.preset", "P99"}}).find("unknown QS preset"), std::string::npos);
   // The file and line are named for keys in the file.

@@ -224,3 +224,39 @@ TEST(NamedSets, BodyAndCorrectionSetsHoldTheTablesValues) {
 
 }  // namespace
 }  // namespace flapsim::mav
+
+namespace flapsim::mav {
+namespace {
+
+// The adaptive scheme on the dual Euler sets: it starts again after each switch of sets, so an
+// error-controlled flight passes pitch 45 deg (a switch) and 90 deg (where one Euler set alone
+// fails) and agrees with RK4 at a quarter of the default step.
+TEST(AdaptiveFlight, DormandPrinceRestartsAtTheEulerSetSwitchesAndMatchesFineRk4) {
+  const std::map<std::string, std::string> o = {{"time.end", "0.3 s"}};
+  config::MavCase rk = config::load_mav_case(kOpenLoop, o);
+  rk.steps.dt = 2.5e-6;
+  config::MavCase dp = config::load_mav_case(
+      kOpenLoop, {{"time.end", "0.3 s"}, {"time.integrator", "dopri5"}, {"time.rtol", "1e-10"},
+                  {"time.atol", "1e-12"}});
+  ASSERT_EQ(dp.model.attitude, Attitude::kDualEuler);
+  const auto a = fly(rk), b = fly(dp);
+  ASSERT_EQ(a.size(), b.size());
+  double max_pitch = 0, err = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    max_pitch = std::max(max_pitch, std::abs(a[n].q[kThetaB]));
+    err = std::max(err, (a[n].q.head<3>() - b[n].q.head<3>()).norm());
+    // The attitude through the rotation (the Euler angles wrap).
+    const Mat3 Ra = euler_chart(a[n].q.segment<3>(kPhiB), Vec3::Zero()).R_b;
+    const Mat3 Rb = euler_chart(b[n].q.segment<3>(kPhiB), Vec3::Zero()).R_b;
+    EXPECT_LT((Ra - Rb).norm(), 1e-6) << "t = " << a[n].t;
+  }
+  EXPECT_GT(max_pitch, constants::pi / 4);  // the sets switched at least once
+  EXPECT_LT(err, 1e-8);                     // [m]
+  // One Euler set alone stops at its singularity.
+  config::MavCase single = config::load_mav_case(
+      kOpenLoop, {{"time.end", "0.4 s"}, {"time.integrator", "dopri5"}, {"attitude", "euler"}});
+  EXPECT_THROW(fly(single), SimulationError);
+}
+
+}  // namespace
+}  // namespace flapsim::mav

@@ -298,10 +298,10 @@ void parse_flight_time(const Node& root, MavCase& mc) {
   if (fm.controller && fm.controller->sampling_period < mc.steps.dt)
     time.fail("dt", "the controller's sampling period is shorter than the time step");
   if (mc.steps.scheme == Scheme::kDormandPrince &&
-      (fm.coupling == mav::AddedMassCoupling::kLagged || fm.attitude != mav::Attitude::kEuler ||
+      (fm.coupling == mav::AddedMassCoupling::kLagged || fm.attitude == mav::Attitude::kQuaternion ||
        fm.controller)) {
-    time.fail("integrator", "the adaptive scheme cannot switch Euler sets, renormalise the "
-                            "quaternion, lag the added mass or sample a controller; use rk4");
+    time.fail("integrator", "the adaptive scheme cannot renormalise the quaternion, lag the added "
+                            "mass or sample a controller; use rk4");
   }
   if (fm.reduction == mav::Reduction::kTimeAveraged) {
     if (!(mav::flap_frequency(fm) > 0))

@@ -44,6 +44,13 @@ constexpr bool has_after_step = requires(System& s, double t, typename System::S
   s.after_step(t, y);
 };
 
+/// A system whose post-step change may be only a change of coordinates (a chart switch), after
+/// which the adaptive scheme can start again from the step's end.
+template <class System>
+constexpr bool has_restartable_after_step = requires(const System& s) {
+  { s.after_step_only_changes_coordinates() } -> std::convertible_to<bool>;
+};
+
 /// A system whose loads are expressed in coordinates that after_step() may change (a chart
 /// switch) counts the changes; load samples from before one must not be extrapolated after it.
 template <class System>
@@ -101,11 +108,18 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
     }
     return y;
   }
+  // A post-step projection would invalidate the dense output between steps; a change of
+  // coordinates at a step's end does not: the outputs inside the step are taken first, in the
+  // old coordinates, and the scheme starts again from the converted state.
+  bool restart_after_step = false;
   if constexpr (detail::has_after_step<System>) {
-    // A post-step projection would invalidate the dense output between steps.
-    if (sys.projects_after_step())
+    bool only_coordinates = false;
+    if constexpr (detail::has_restartable_after_step<System>)
+      only_coordinates = sys.after_step_only_changes_coordinates();
+    if (sys.projects_after_step() && !only_coordinates)
       throw SimulationError("the adaptive scheme cannot apply a post-step projection (limiter, "
                             "lagged added mass); use a fixed-step scheme");
+    restart_after_step = sys.projects_after_step();
   }
   namespace odeint = boost::numeric::odeint;
   auto stepper = odeint::make_dense_output(s.atol, s.rtol, odeint::runge_kutta_dopri5<State>());
@@ -114,16 +128,22 @@ typename System::State run(System& sys, typename System::State y, double t0, dou
   long k = 1, steps = 0;
   State yo = y;
   while (k <= n_out) {
-    while (k <= n_out && t_at(k) <= stepper.current_time()) {
-      stepper.calc_state(t_at(k), yo);
-      observe(t_at(k), yo);
-      ++k;
-    }
-    if (k > n_out) break;
     const auto [ta, tb] = stepper.do_step(rhs);
     detail::check_finite(stepper.current_state(), tb);
     if (!(tb - ta > 1e-14 * std::max(1.0, std::abs(tb))))
       throw SimulationError(fmt::format("adaptive step size collapsed at t = {:.6g} s", tb));
+    while (k <= n_out && t_at(k) <= tb) {
+      stepper.calc_state(t_at(k), yo);
+      observe(t_at(k), yo);
+      ++k;
+    }
+    if constexpr (detail::has_after_step<System>) {
+      if (restart_after_step) {
+        State yc = stepper.current_state();
+        sys.after_step(tb, yc);
+        if (yc != stepper.current_state()) stepper.initialize(yc, tb, stepper.current_time_step());
+      }
+    }
     if (progress && (++steps & 1023) == 0) progress(tb);
   }
   return yo;

@@ -164,6 +164,11 @@ class FlightDynamics {
     return model_.coupling == AddedMassCoupling::kLagged ||
            model_.attitude == Attitude::kDualEuler || commander_.active();
   }
+  /// Without lagged added mass or a controller the only post-step change is the switch between
+  /// the Euler sets: the adaptive scheme may start again after it.
+  bool after_step_only_changes_coordinates() const {
+    return model_.coupling != AddedMassCoupling::kLagged && !commander_.active();
+  }
   const FlapCommander& commander() const { return commander_; }
   /// True while the primed (second) Euler set is in use.
   bool primed() const { return primed_; }
