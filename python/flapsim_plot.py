@@ -130,6 +130,12 @@ TIMESERIES_FIGURES = (
     Figure("wing_forces.png", "Aerodynamic forces on the left wing (F0)",
            [Panel("vertical force", ("force_wing_1_x[N]",)),
             Panel("horizontal force", ("force_wing_1_z[N]",))]),
+    # Clamped vehicle: the balance reading.
+    Figure("clamp.png", "Clamp on the body (force in F0, moment about the CoM in F_b)",
+           [Panel("force", ("clamp_force_x0[N]", "clamp_force_y0[N]", "clamp_force_z0[N]"),
+                  mean="mean_clamp_force_x0[N]"),
+            Panel("moment", ("clamp_moment_x_b[N*m]", "clamp_moment_y_b[N*m]",
+                             "clamp_moment_z_b[N*m]"))]),
 )
 
 

@@ -157,7 +157,7 @@ flapsim_cli_test(optimize_unknown_objective_names_the_summary_values 1 [=[not a 
 flapsim_cli_test(mav_clamped_run_writes_the_balance_reading 0 [[^$]]
   --check [[head -n 1 @TMP@/out/timeseries.csv | grep -q 'clamp_force_x0\[N\],clamp_force_y0\[N\],clamp_force_z0\[N\],clamp_moment_x_b\[N\*m\]']]
   --check [[grep -q '"mean_clamp_force_x0\[N\]"' @TMP@/out/summary.json]]
-  --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/flight.gif"
+  --check "${FLAPSIM} plot @TMP@/out --quiet && test -s @TMP@/out/plots/clamp.png && test -s @TMP@/out/plots/flight.gif"
   -- ${FLAPSIM} mav ${PROJECT_SOURCE_DIR}/cases/mav/mav1_clamped_mixed_frequency.yaml --set time.cycles=1 --quiet --out @TMP@/out)
 # A vehicle that cannot fly is refused before the run, naming the preset file's key.
 flapsim_cli_test(mav_wing_root_inside_the_body_is_refused 1 [[vehicle\.wing: root at .* lies inside the body]]
