@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <memory>
 #include <stdexcept>
@@ -15,17 +16,33 @@
 
 namespace flapsim::mav::testing {
 
+inline std::string fmt_number(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
 inline std::string fmt3(const Vec3& v, double s) {
   char b[128];
   std::snprintf(b, sizeof b, "%.17g %.17g %.17g", v.x() * s, v.y() * s, v.z() * s);
   return b;
 }
 
-inline std::string full_inertia(const Mat3& J) {  // ixx iyy izz ixy ixz iyz, mg*mm^2
-  const double s = 1e12;
-  char b[256];
-  std::snprintf(b, sizeof b, "%.17g %.17g %.17g %.17g %.17g %.17g", J(0, 0) * s, J(1, 1) * s,
-                J(2, 2) * s, J(0, 1) * s, J(0, 2) * s, J(1, 2) * s);
+// The inertia in its principal axes, as `quat='w x y z' diaginertia='A B C'` (mg*mm^2).
+// Diagonalised here with Eigen (to round-off) rather than by MuJoCo from `fullinertia`: MuJoCo's
+// own decomposition loses ~1e-9 of the matrix for products of inertia of 1e-3 of the moments,
+// ~1e-7 for 1e-1 (measured on tests/data/vehicles/asymmetric.yaml). A thin plate has
+// C = A + B exactly, which rounding can push past MuJoCo's strict triangle check (flapsim's
+// own, mav::validate, allows 1e-9): 1e-14 of the trace is added to each moment.
+inline std::string principal_inertia(const Mat3& J) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(J);
+  Mat3 V = es.eigenvectors();
+  if (V.determinant() < 0) V.col(2) = -V.col(2);  // a rotation
+  const Vec3 d = es.eigenvalues() + Vec3::Constant(1e-14 * J.trace());
+  const Eigen::Quaterniond q(V);
+  char b[384];
+  std::snprintf(b, sizeof b, "quat='%.17g %.17g %.17g %.17g' diaginertia='%.17g %.17g %.17g'",
+                q.w(), q.x(), q.y(), q.z(), d.x() * 1e12, d.y() * 1e12, d.z() * 1e12);
   return b;
 }
 
@@ -33,17 +50,17 @@ inline std::string mjcf(const MavModel& m) {
   std::string x = "<mujoco model='mav'><compiler angle='radian' inertiafromgeom='false'/>";
   x += "<option gravity='" + fmt3(Vec3(-m.gravity, 0, 0), 1e3) + "'/><worldbody>";
   x += "<body name='body' pos='0 0 0'><freejoint name='root'/>";
-  x += "<inertial pos='0 0 0' mass='" + std::to_string(m.body.mass * 1e6) + "' fullinertia='" +
-       full_inertia(m.body.inertia) + "'/>";
+  x += "<inertial pos='0 0 0' mass='" + fmt_number(m.body.mass * 1e6) + "' " +
+       principal_inertia(m.body.inertia) + "/>";
   for (int i = 0; i < 2; ++i) {
     const WingParams& w = m.wings[i];
     const std::string n = std::to_string(i + 1);
     x += "<body name='wing" + n + "' pos='" + fmt3(w.root_b, 1e3) + "'>";
     x += "<joint name='phi" + n + "' type='hinge' axis='1 0 0'/>";
     x += "<joint name='theta" + n + "' type='hinge' axis='0 1 0' stiffness='" +
-         std::to_string(w.hinge_stiffness * 1e12) + "'/>";  // N*m/rad -> mg*mm^2/s^2/rad
-    x += "<inertial pos='" + fmt3(w.com_i, 1e3) + "' mass='" + std::to_string(w.mass * 1e6) +
-         "' fullinertia='" + full_inertia(w.inertia) + "'/></body>";
+         fmt_number(w.hinge_stiffness * 1e12) + "'/>";  // N*m/rad -> mg*mm^2/s^2/rad
+    x += "<inertial pos='" + fmt3(w.com_i, 1e3) + "' mass='" + fmt_number(w.mass * 1e6) + "' " +
+         principal_inertia(w.inertia) + "/></body>";
   }
   return x + "</body></worldbody></mujoco>";
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -39,8 +41,16 @@ double scaled_norm(const Vec10& h, const Vec10& w) { return (w.asDiagonal() * h)
 
 class MujocoReference : public ::testing::TestWithParam<const char*> {};
 
+// A preset, or a vehicle file of tests/data/vehicles/ (by its stem).
+MavModel reference_vehicle(const std::string& name) {
+  const auto presets = config::vehicle_preset_names();
+  if (std::find(presets.begin(), presets.end(), name) != presets.end())
+    return config::vehicle_preset(name).model;
+  return config::read_vehicle_file(std::string(FLAPSIM_TEST_DATA) + "/vehicles/" + name + ".yaml").model;
+}
+
 TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
-  const MavModel m = config::vehicle_preset(GetParam()).model;
+  const MavModel m = reference_vehicle(GetParam());
   testing::MujocoMav mj(m);
   std::mt19937 rng(7);
   double worst_M = 0, worst_h = 0;
@@ -71,7 +81,7 @@ TEST_P(MujocoReference, MassMatrixAndBiasForcesAgreeAtRandomStates) {
 TEST_P(MujocoReference, DriveTorquesOfEquation326EqualMujocoInverseDynamics) {
   // Solve the reduced model (3.27) for given flap accelerations, hand the full q̈ to MuJoCo's
   // inverse dynamics: the force it needs is the drive torque on the flap joints and nothing else.
-  const MavModel m = config::vehicle_preset(GetParam()).model;
+  const MavModel m = reference_vehicle(GetParam());
   testing::MujocoMav mj(m);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -96,6 +106,8 @@ TEST_P(MujocoReference, DriveTorquesOfEquation326EqualMujocoInverseDynamics) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AppendixB, MujocoReference, ::testing::Values("MAV_I", "MAV_II"));
+// Any vehicle definition: asymmetric body inertia, two different wings, roots off-plane.
+INSTANTIATE_TEST_SUITE_P(DefinedFromParts, MujocoReference, ::testing::Values("asymmetric"));
 
 TEST(Multibody, MassMatrixIsSymmetricPositiveDefinite) {
   const MavModel m = config::vehicle_preset("MAV_II").model;
