@@ -87,7 +87,7 @@ TEST(VehiclePresets, ReproduceTheAppendixBTables) {
   EXPECT_THROW(vehicle_preset("MAV_III"), ConfigError);
 }
 
-// Writes a vehicle file from the MAV I preset's text with `edits` (line replacements) applied.
+// Writes vehicle texts into a temporary folder and reads them back.
 class VehicleFile : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -128,6 +128,20 @@ wing:
   hinge_stiffness: 1.5 uN*m/rad
 )";
 
+// kRectangleVehicle with its mirrored `wing:` written out as `wings: {left, right}`, the same wing
+// on both sides, the left one's root at `left_root` (a `root: [...]` line).
+std::string with_both_wings(const std::string& left_root) {
+  const std::string t = kRectangleVehicle;
+  std::string both = t.substr(0, t.find("wing:\n")) + "wings:\n  left:\n";
+  std::stringstream ss(t.substr(t.find("wing:\n") + 6));
+  std::string right;
+  for (std::string line; std::getline(ss, line);) {
+    right += "  " + line + "\n";
+    both += "  " + (line.find("root:") != std::string::npos ? "  " + left_root : line) + "\n";
+  }
+  return both + "  right:\n" + right;
+}
+
 TEST_F(VehicleFile, ThinPlateInertiaOfARectangleEqualsItsClosedForm) {
   const MavModel m = read_vehicle_file(write("rect.yaml", kRectangleVehicle)).model;
   const mav::WingParams& w = m.wings[1];  // right wing, wing axes
@@ -167,18 +181,9 @@ TEST_F(VehicleFile, InertiaAboutTheRootEqualsTheSameWingAboutItsCom) {
 }
 
 TEST_F(VehicleFile, ExplicitLeftAndRightWingsEqualTheMirroredDefinition) {
-  std::string t = kRectangleVehicle;
-  const std::string wing = t.substr(t.find("wing:\n"));
-  std::string both = t.substr(0, t.find("wing:\n")) + "wings:\n  left:\n";
-  std::stringstream ss(wing.substr(6));
-  std::string line, right;
-  while (std::getline(ss, line)) {
-    right += "  " + line + "\n";
-    both += "  " + (line.find("root:") != std::string::npos ? "  root: [6 mm, -2 mm, 0 mm]" : line) + "\n";
-  }
-  both += "  right:\n" + right;
-  const MavModel a = read_vehicle_file(write("mirror.yaml", t)).model;
-  const MavModel b = read_vehicle_file(write("both.yaml", both)).model;
+  const MavModel a = read_vehicle_file(write("mirror.yaml", kRectangleVehicle)).model;
+  const MavModel b =
+      read_vehicle_file(write("both.yaml", with_both_wings("root: [6 mm, -2 mm, 0 mm]"))).model;
   for (int i = 0; i < 2; ++i) {
     EXPECT_LT((a.wings[i].inertia - b.wings[i].inertia).norm(), 1e-24);
     EXPECT_LT((a.wings[i].com_i - b.wings[i].com_i).norm(), 1e-15);
@@ -223,13 +228,7 @@ TEST_F(VehicleFile, NonPhysicalVehiclesAreErrorsNamingTheLineAndReason) {
 }
 
 TEST_F(VehicleFile, ALeftWingRootOnTheRightSideIsAnError) {
-  std::string t = kRectangleVehicle;
-  const std::string wing = t.substr(t.find("wing:\n") + 6);
-  std::string both = t.substr(0, t.find("wing:\n")) + "wings:\n  left:\n";
-  std::string right;
-  std::stringstream ss(wing);
-  for (std::string line; std::getline(ss, line);) both += "  " + line + "\n", right += "  " + line + "\n";
-  both += "  right:\n" + right;
+  const std::string both = with_both_wings("root: [6 mm, 2 mm, 0 mm]");  // left at y_b > 0
   EXPECT_NE(error_of(both).find("wings.left: root at y_b = 2 mm is on the right side"), std::string::npos);
 }
 

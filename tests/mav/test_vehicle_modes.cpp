@@ -197,7 +197,6 @@ TEST(NamedSets, BodyAndCorrectionSetsHoldTheTablesValues) {
     EXPECT_EQ(p.induced->c_loc, 1.8);
     EXPECT_DOUBLE_EQ(p.induced->phase_lag, r.phase);
     EXPECT_DOUBLE_EQ(p.induced->theta_c, r.theta_c);
-    // θ_c = θ_0 sin Δθ_t, θ_0 = 0.995 (the table's own check)
   }
   const BodyQsPreset& p12 = body_qs_preset("P12");
   EXPECT_EQ(p12.diameter, 1.6e-3);

@@ -20,8 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using units::Dimension;
-const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kTime{"s"}, kStiffness{"N*m/rad"},
-    kDamping{"N*m*s/rad"}, kDensity{"kg/m^3"}, kAccel{"m/s^2"}, kVolume{"m^3"}, kSpeed{"m/s"},
+const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kTime{"s"}, kDensity{"kg/m^3"},
+    kAccel{"m/s^2"}, kVolume{"m^3"}, kSpeed{"m/s"},
     kOne{"1"};
 
 Vec3 vec3(const Node& n, const std::string& key, const Dimension& d) {
@@ -45,17 +45,16 @@ void parse_wing_aero(const Node& n, const std::string& base_dir, const mav::MavM
   }
   parse_coefficients(n, a.wing_qs.coefficients);
   const int n_el = n.integer_or("elements", aero::kDefaultBladeElements, 1, 100000);
-  for (int i = 0; i < 2; ++i) {
-    const aero::Planform& p = v.wings[static_cast<std::size_t>(i)].planform;
-    a.wing_elements[static_cast<std::size_t>(i)] = aero::make_blade_elements(p, n_el);
-    // A QS set calibrated with another LE-to-hinge distance (Table 2.4 lists d_h with P4, P5).
-    const double d_h = -p.section(0.5 * p.span()).xi_le;
-    if (i == 1 && preset && preset->le_offset && std::abs(*preset->le_offset - d_h) > 1e-6)
-      warnings.push_back(fmt::format("{}: QS set {} was calibrated with d_h = {:g} mm; the "
-                                     "vehicle's wing has {:g} mm at mid-span",
-                                     n.where("preset"), preset->name, *preset->le_offset * 1e3,
-                                     d_h * 1e3));
-  }
+  for (std::size_t i = 0; i < 2; ++i)
+    a.wing_elements[i] = aero::make_blade_elements(v.wings[i].planform, n_el);
+  // A QS set calibrated with another LE-to-hinge distance (Table 2.4 lists d_h with P4, P5).
+  const aero::Planform& p = v.wings[1].planform;
+  const double d_h = -p.section(0.5 * p.span()).xi_le;
+  if (preset && preset->le_offset && std::abs(*preset->le_offset - d_h) > 1e-6)
+    warnings.push_back(fmt::format("{}: QS set {} was calibrated with d_h = {:g} mm; the "
+                                   "vehicle's wing has {:g} mm at mid-span",
+                                   n.where("preset"), preset->name, *preset->le_offset * 1e3,
+                                   d_h * 1e3));
   a.alpha_v = n.quantity_or("alpha_v", kOne, a.alpha_v, Bounds::non_negative());  // (3.49)
   a.alpha_a = n.quantity_or("alpha_a", kOne, a.alpha_a, Bounds::non_negative());
   n.finish();
@@ -375,10 +374,7 @@ MavCase load_mav_case(const std::string& file,
   if (def.hinge_limit) fm.bending = *def.hinge_limit;
   if (corr) fm.bending = corr->hinge_limit;
   if (auto lim = root.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23), the case's
-    fm.bending.kind = wing::HingeLimit::Kind::kStiffness;
-    fm.bending.theta_limit = lim->quantity("theta_limit", kAngle, Bounds::positive());
-    fm.bending.k_c = lim->quantity("k_c", kStiffness, Bounds::any());
-    fm.bending.c_c = lim->quantity_or("c_c", kDamping, 0.0, Bounds::non_negative());
+    fm.bending = parse_stiffness_limit(*lim);
     lim->finish();
   }
 

@@ -14,6 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 using units::Dimension;
 const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kTime{"s"}, kFreq{"1/s"},
+    kStiffness{"N*m/rad"}, kDamping{"N*m*s/rad"},
     kDensity{"kg/m^3"}, kOne{"1"};
 
 }  // namespace
@@ -113,6 +114,15 @@ aero::Planform parse_planform(const Node& n, const std::string& base_dir,
   if (s == S::kBio) exponent = n.quantity_or("exponent", kOne, 0.6, Bounds::positive());
   n.finish();
   return aero::Planform::analytic(s, span, chord, le, exponent);
+}
+
+wing::HingeLimit parse_stiffness_limit(const Node& n) {
+  wing::HingeLimit h;
+  h.kind = wing::HingeLimit::Kind::kStiffness;
+  h.theta_limit = n.quantity("theta_limit", kAngle, Bounds::positive());
+  h.k_c = n.quantity("k_c", kStiffness, Bounds::any());  // may be negative (2.23)
+  h.c_c = n.quantity_or("c_c", kDamping, 0.0, Bounds::non_negative());
+  return h;
 }
 
 void parse_coefficients(const Node& n, aero::QsCoefficients& c) {

@@ -12,6 +12,7 @@
 #include "flapsim/config/node.hpp"
 #include "flapsim/control/profile.hpp"
 #include "flapsim/integrate/driver.hpp"
+#include "flapsim/wing/wing_model.hpp"
 
 namespace flapsim::config {
 
@@ -29,6 +30,9 @@ control::Profile parse_profile(const Node& node, const std::string& base_dir);
 /// Planform (shape: rectangle | semi-ellipse | ellipse | bio | table).
 aero::Planform parse_planform(const Node& node, const std::string& base_dir,
                               std::optional<double> preset_le_offset);
+/// The stiffness form of a hinge limit, Eq. (2.23) / (3.59): theta_limit, k_c, c_c (optional).
+/// Does not call finish().
+wing::HingeLimit parse_stiffness_limit(const Node& node);
 /// QS coefficient overrides, CoP law and rotational form, applied on top of `c`.
 void parse_coefficients(const Node& node, aero::QsCoefficients& c);
 

@@ -30,8 +30,7 @@ namespace fs = std::filesystem;
 using units::Dimension;
 using flapsim::Mat3;
 using flapsim::Vec3;
-const Dimension kLength{"m"}, kAngle{"rad"}, kMass{"kg"}, kInertia{"kg*m^2"},
-    kStiffness{"N*m/rad"}, kDamping{"N*m*s/rad"};
+const Dimension kLength{"m"}, kMass{"kg"}, kInertia{"kg*m^2"}, kStiffness{"N*m/rad"};
 
 // A point given as [x, y, z] (or [x, y] where z = 0 is the natural default: a wing's CoM).
 Vec3 point(const Node& n, const std::string& key, bool z_optional) {
@@ -99,16 +98,6 @@ mav::WingParams parse_wing(const Node& n, const std::string& base_dir) {
   return w;
 }
 
-wing::HingeLimit parse_hinge_limit(const Node& n) {
-  wing::HingeLimit h;  // (3.59) with the form of (2.23)
-  h.kind = wing::HingeLimit::Kind::kStiffness;
-  h.theta_limit = n.quantity("theta_limit", kAngle, Bounds::positive());
-  h.k_c = n.quantity("k_c", kStiffness, Bounds::any());
-  h.c_c = n.quantity_or("c_c", kDamping, 0.0, Bounds::non_negative());
-  n.finish();
-  return h;
-}
-
 VehicleDefinition read_text(const std::string& text, const std::string& label,
                             const std::string& base_dir,
                             const std::map<std::string, std::string>& overrides,
@@ -156,7 +145,10 @@ VehicleDefinition parse_vehicle(const Node& n, const std::string& base_dir) {
     m.wings[1] = parse_wing(*right, base_dir);
     ws.finish();
   }
-  if (auto lim = n.optional_child("hinge_limit")) v.hinge_limit = parse_hinge_limit(*lim);
+  if (auto lim = n.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23)
+    v.hinge_limit = parse_stiffness_limit(*lim);
+    lim->finish();
+  }
   n.finish();
   try {
     mav::validate(m);

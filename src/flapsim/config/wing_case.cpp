@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using units::Dimension;
 const Dimension kLength{"m"}, kAngle{"rad"}, kRate{"rad/s"}, kInertia{"kg*m^2"}, kMass{"kg"},
-    kStiffness{"N*m/rad"}, kDamping{"N*m*s/rad"}, kOne{"1"};
+    kStiffness{"N*m/rad"}, kOne{"1"};
 
 wing::WingInertia parse_inertia(const Node& n, const aero::Planform& planform,
                                 std::vector<std::string>& warnings, Resolved& resolved) {
@@ -84,10 +84,7 @@ wing::Hinge parse_hinge(const Node& root, std::optional<double> preset_k, bool a
       h.limit.theta_limit = lim->quantity("theta_limit", kAngle, Bounds::positive());
       h.limit.band = lim->quantity_or("band", kAngle, 0.01, Bounds::positive());
     } else if (model == "stiffness") {
-      h.limit.kind = K::kStiffness;
-      h.limit.theta_limit = lim->quantity("theta_limit", kAngle, Bounds::positive());
-      h.limit.k_c = lim->quantity("k_c", kStiffness, Bounds::any());
-      h.limit.c_c = lim->quantity_or("c_c", kDamping, 0.0, Bounds::non_negative());
+      h.limit = parse_stiffness_limit(*lim);
     }
     lim->finish();
   }

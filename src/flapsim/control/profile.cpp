@@ -99,6 +99,18 @@ AngleSample Profile::evaluate(double t) const {
   return std::visit([t](const auto& k) { return eval(k, t); }, kind_);
 }
 
+bool identical(const Profile& a, const Profile& b) {
+  if (const auto* s = std::get_if<Sinusoid>(&a.kind())) {
+    const auto* t = std::get_if<Sinusoid>(&b.kind());
+    return t != nullptr && *s == *t;
+  }
+  if (const auto* s = std::get_if<FourierSeries>(&a.kind())) {
+    const auto* t = std::get_if<FourierSeries>(&b.kind());
+    return t != nullptr && *s == *t;
+  }
+  return false;
+}
+
 double Profile::frequency() const {
   struct {
     double operator()(const Sinusoid& s) const { return s.frequency; }

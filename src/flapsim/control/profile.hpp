@@ -77,6 +77,10 @@ class Profile {
   Kind kind_;
 };
 
+/// True when both are the same sinusoid or the same Fourier series (tables are not compared and
+/// count as different): one evaluation then serves both.
+bool identical(const Profile& a, const Profile& b);
+
 /// Reads a two-column CSV ("t[unit],angle[unit]" header, units converted to SI) for a table.
 TabulatedProfile read_profile_csv(const std::string& file);
 

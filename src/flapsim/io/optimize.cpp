@@ -93,7 +93,7 @@ class Search {
         nlopt_force_stop(opt);
         throw;
       }
-      e.objective = value(e.results, st_.objective) / (st_.per.empty() ? 1.0 : value(e.results, st_.per));
+      e.objective = e.results.at(st_.objective) / (st_.per.empty() ? 1.0 : e.results.at(st_.per));
       if (!std::isfinite(e.objective)) throw SimulationError("the objective is not finite");
       for (const auto& c : st_.constraints)
         e.feasible = e.feasible && violation(c, e.results) <= st_.constraint_tolerance;
@@ -136,10 +136,6 @@ class Search {
                                       st_.file, w, fmt::join(have, ", ")));
       }
     names_checked_ = true;
-  }
-
-  static double value(const std::map<std::string, double>& r, const std::string& key) {
-    return r.at(key);
   }
 
   void write_row(const OptimizeEvaluation& e, int index) {

@@ -65,7 +65,8 @@ OptimizeStudy load_optimize_study(const std::string& file,
   auto source = std::make_shared<config::Source>(config::Source{file, own});
   OptimizeStudy st;
   st.file = file;
-  const config::Node root(config::load_yaml(file, own), source, "", &st.resolved);
+  const YAML::Node yaml = config::load_yaml(file, own);
+  const config::Node root(yaml, source, "", &st.resolved);
   const std::string base_dir = fs::path(file).parent_path().string();
   st.name = root.string_or("name", fs::path(file).stem().string());
   root.string_or("description", "");
@@ -75,7 +76,7 @@ OptimizeStudy load_optimize_study(const std::string& file,
   if (root.has("set")) {
     if (!root.is_section("set")) root.fail("set", "expected a section of case keys and values");
     root.child("set");  // read here as dotted keys (the case checks them)
-    flatten(config::load_yaml(file, own)["set"], "", st.fixed);
+    flatten(yaml["set"], "", st.fixed);
   }
   for (const auto& [k, v] : to_case) st.fixed[k] = v;
 

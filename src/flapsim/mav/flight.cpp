@@ -108,15 +108,7 @@ double flap_frequency(const FlightModel& m) {
 
 FlapCommander::FlapCommander(const FlightModel& m) : profiles_(&m.flap) {
   if (m.controller) ctrl_.emplace(*m.controller);
-  // Equal sinusoids or Fourier series (tables are evaluated per wing).
-  const auto& a = m.flap[0].kind();
-  const auto& b = m.flap[1].kind();
-  const bool same = a.index() == b.index() &&
-                    ((std::holds_alternative<control::Sinusoid>(a) &&
-                      std::get<control::Sinusoid>(a) == std::get<control::Sinusoid>(b)) ||
-                     (std::holds_alternative<control::FourierSeries>(a) &&
-                      std::get<control::FourierSeries>(a) == std::get<control::FourierSeries>(b)));
-  shared_ = !ctrl_ && same;
+  shared_ = !ctrl_ && control::identical(m.flap[0], m.flap[1]);
 }
 
 control::AngleSample FlapCommander::command(int wing, double t) const {

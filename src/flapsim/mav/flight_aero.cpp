@@ -81,12 +81,13 @@ void body_loads(const MavModel& m, const FlightAero& a, const Kinematics& k, con
   std::array<double, 2> vc{}, vc_dot{};
   if (b.induced && flap.profiles != nullptr) {
     const auto& ind = *b.induced;
+    const double ct = std::cos(ind.theta_c);
     for (std::size_t i = 0; i < 2; ++i) {
       const control::Profile& prof = (*flap.profiles)[i];
       const double f = flap.frequency.value_or(prof.frequency());
       const double dt_phi = f > 0 ? ind.phase_lag / (2 * pi * f) : 0.0;
       const control::AngleSample ph = prof.evaluate(t - dt_phi);
-      const double c = std::cos(ph.value), s = std::sin(ph.value), ct = std::cos(ind.theta_c);
+      const double c = std::cos(ph.value), s = std::sin(ph.value);
       vc[i] = ph.rate * ind.r_c * ct * c;
       vc_dot[i] = (ph.accel * c - ph.rate * ph.rate * s) * ind.r_c * ct;
     }

@@ -194,6 +194,18 @@ Vec10 generalized_forces(const Kinematics& k, const ExternalLoads& L) {
   return p;
 }
 
+namespace {
+
+// Eq. (3.26): with q̈ known, the flap rows give the drive torques.
+void set_drive_torques(const Mat10& M, const Vec10& h, PrescribedFlapAccel& out) {
+  for (int i = 0; i < 2; ++i) {
+    const int j = flap_index(i);
+    out.drive_torque[static_cast<std::size_t>(i)] = M.row(j).dot(out.qdd) + h[j];
+  }
+}
+
+}  // namespace
+
 PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
                                            const std::array<double, 2>& phi_ddot) {
   // Eq. (3.27): keep K = {1..6, 8, 10} (1-based), move the prescribed flap terms to the right.
@@ -211,11 +223,7 @@ PrescribedFlapAccel solve_prescribed_flaps(const Mat10& M, const Vec10& h,
   for (int a = 0; a < 8; ++a) out.qdd[K[a]] = x[a];
   out.qdd[kPhi1] = phi_ddot[0];
   out.qdd[kPhi2] = phi_ddot[1];
-  // Eq. (3.26): the flap rows give the drive torques.
-  for (int i = 0; i < 2; ++i) {
-    const int j = flap_index(i);
-    out.drive_torque[i] = M.row(j).dot(out.qdd) + h[j];
-  }
+  set_drive_torques(M, h, out);
   return out;
 }
 
@@ -236,10 +244,7 @@ PrescribedFlapAccel solve_clamped_body(const Mat10& M, const Vec10& h,
   const Eigen::Vector2d thdd = A.partialPivLu().solve(b);
   out.qdd[kTheta1] = thdd[0];
   out.qdd[kTheta2] = thdd[1];
-  for (int i = 0; i < 2; ++i) {
-    const int j = flap_index(i);
-    out.drive_torque[static_cast<std::size_t>(i)] = M.row(j).dot(out.qdd) + h[j];  // (3.26)
-  }
+  set_drive_torques(M, h, out);
   out.body_reaction = M.topRows<6>() * out.qdd + h.head<6>();
   return out;
 }
