@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/calibrate/io/calibrate_run.hpp"
 
@@ -23,7 +24,7 @@ struct CalibrateArgs {
 
 void register_calibrate(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
-  auto* cmd = app.add_subcommand("calibrate", "Fit the QS coefficients to force histories (CFD runs, wing runs, measured CSV)");
+  auto* cmd = app.add_subcommand("calibrate", cfd_tier_description("calibrate"));
   cmd->add_option("CASE", args->case_file, "Calibration case file (YAML)")->required();
   cmd->add_option("RUNS", args->runs, "More histories: run directories of flapsim wing or flapsim fsi");
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");

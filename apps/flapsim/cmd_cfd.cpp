@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/cfd/io/flow_run.hpp"
 
@@ -22,7 +23,7 @@ struct CfdArgs {
 
 void register_cfd(CLI::App& app) {
   auto args = std::make_shared<CfdArgs>();
-  auto* cmd = app.add_subcommand("cfd", "Incompressible Navier-Stokes on a block (steady or unsteady)");
+  auto* cmd = app.add_subcommand("cfd", cfd_tier_description("cfd"));
   cmd->add_option("CASE", args->case_file, "Flow case file (YAML)")->required();
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");
   cmd->callback([args] {

@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/fsi/io/fsi_run.hpp"
 
@@ -23,7 +24,7 @@ struct FsiArgs {
 
 void register_fsi(CLI::App& app) {
   auto args = std::make_shared<FsiArgs>();
-  auto* cmd = app.add_subcommand("fsi", "A wing section or 3D wing pitching passively in the flow solver (coupled FSI)");
+  auto* cmd = app.add_subcommand("fsi", cfd_tier_description("fsi"));
   cmd->add_option("CASE", args->case_file, "Coupled case file (YAML)")->required();
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");
   cmd->callback([args] {

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 
+#include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/cfd/io/assembly_run.hpp"
 #include "flapsim/cfd/io/mesh_file.hpp"
@@ -53,7 +54,7 @@ void print_info(const Mesh& m, std::ostream& out) {
 }  // namespace
 
 void register_mesh(CLI::App& app) {
-  auto* cmd = app.add_subcommand("mesh", "Mesh files and overset grid assembly (CFD tier)");
+  auto* cmd = app.add_subcommand("mesh", cfd_tier_description("mesh"));
   cmd->require_subcommand(1);
 
   auto* info = cmd->add_subcommand("info", "Blocks, cell types, patches and geometry of a mesh file");

@@ -19,6 +19,18 @@ flapsim_cli_test(help_lists_wing_sweep_and_plot 0 [[^$]]
   -- ${FLAPSIM} --help)
 flapsim_cli_test(version_prints_a_version 0 [[^$]] --stdout [[^[0-9]+\.[0-9]+\.[0-9]+]]
   -- ${FLAPSIM} --version)
+# The CFD tier's subcommands run in flapsim-cfd (apps/flapsim/cli_app.hpp): listed by --help, their
+# own --help from flapsim-cfd, and a clear error where flapsim-cfd is not beside flapsim.
+flapsim_cli_test(help_lists_the_cfd_tier 0 [[^$]]
+  --stdout [[^ +mesh +Mesh files]] --stdout [[^ +cfd +]] --stdout [[^ +fsi +]] --stdout [[^ +calibrate +]]
+  -- ${FLAPSIM} --help)
+flapsim_cli_test(cfd_help_comes_from_the_cfd_tier 0 [[^$]] --stdout [[CASE TEXT REQUIRED +Flow case file]]
+  -- ${FLAPSIM} cfd --help)
+flapsim_cli_test(cfd_tier_runs_through_flapsim 0 [[^$]] --stdout [[block 'fluent_2d_quads': 2D, 9 points, 4 cells]]
+  -- ${FLAPSIM} mesh info ${PROJECT_SOURCE_DIR}/tests/data/mesh/fluent_2d_quads.msh)
+flapsim_cli_test(cfd_tier_missing_is_named 1 [[^flapsim: error: 'mesh' needs the CFD tier's executable .*/flapsim-cfd: No such file]]
+  --pre "cp ${FLAPSIM} @TMP@/flapsim"
+  -- @TMP@/flapsim mesh info ${PROJECT_SOURCE_DIR}/tests/data/mesh/fluent_2d_quads.msh)
 flapsim_cli_test(no_subcommand_fails nonzero [[subcommand]] -- ${FLAPSIM})
 flapsim_cli_test(unknown_subcommand_fails nonzero [[subcommand|frob]] -- ${FLAPSIM} frob)
 flapsim_cli_test(unknown_subcommand_is_named nonzero [[frob]] -- ${FLAPSIM} frob)

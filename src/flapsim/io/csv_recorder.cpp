@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <cstring>
@@ -40,11 +41,17 @@ void CsvRecorder::write(const std::vector<double>& row) {
                                         i < columns_.size() ? columns_[i] : "?", rows_ + 1));
     }
   }
+  // Shortest round-trip form; std::to_chars into one stack buffer per row, appended once (fmt
+  // through a back_inserter grew the string per character: a fifth of a 1 s flight's run time).
+  char line[32 * 64];
+  std::size_t n = 0;
   for (std::size_t i = 0; i < row.size(); ++i) {
-    if (i > 0) buffer_.push_back(',');
-    fmt::format_to(std::back_inserter(buffer_), "{}", row[i]);  // shortest round-trip form
+    if (n + 32 > sizeof line) buffer_.append(line, n), n = 0;
+    if (i > 0) line[n++] = ',';
+    n = static_cast<std::size_t>(std::to_chars(line + n, line + sizeof line, row[i]).ptr - line);
   }
-  buffer_.push_back('\n');
+  line[n++] = '\n';
+  buffer_.append(line, n);
   ++rows_;
   // The clock on every row (tens of ns beside the microseconds of formatting it): a slow writer,
   // one row a flow step, must reach the disk as often as a fast one.
