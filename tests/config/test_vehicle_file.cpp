@@ -227,6 +227,41 @@ TEST_F(VehicleFile, NonPhysicalVehiclesAreErrorsNamingTheLineAndReason) {
   EXPECT_NE(error_of("kind: vehicle\nbody: [1, 2]\n").find("v.yaml"), std::string::npos);
 }
 
+// Root axes (a tilted stroke plane or hinge) in F_b: the right wing's as written, the mirrored
+// left wing's as their mirror image, and an explicit left wing's as written (hinge outboard).
+TEST_F(VehicleFile, RootAxesGiveTheRootFrameOnBothSides) {
+  std::string t = kRectangleVehicle;
+  const std::string axes = "  root_axes: {stroke: [2, 0, 1], hinge: [0, 3, 0]}\n";
+  t.insert(t.find("  hinge_stiffness"), axes);
+  const MavModel a = read_vehicle_file(write("tilt.yaml", t)).model;
+  const Vec3 s = Vec3(2, 0, 1).normalized();
+  const Mat3& R2 = a.wings[1].R_rb;
+  EXPECT_LT((R2.row(0).transpose() - s).norm(), 1e-15);              // x_r: the stroke axis
+  EXPECT_LT((R2.row(1).transpose() - Vec3::UnitY()).norm(), 1e-15);  // y_r: the hinge, outboard
+  EXPECT_NEAR(R2.determinant(), 1.0, 1e-15);
+  const Mat3& R1 = a.wings[0].R_rb;  // mirrored: stroke M s, y_r = -(M hinge) = +y_b
+  EXPECT_LT((R1.row(0).transpose() - Vec3(s.x(), -s.y(), s.z())).norm(), 1e-15);
+  EXPECT_LT((R1.row(1).transpose() - Vec3::UnitY()).norm(), 1e-15);
+  // The same left wing written out, its axes in F_b: the hinge points outboard to -y_b.
+  std::string both = with_both_wings("root: [6 mm, -2 mm, 0 mm]");
+  const auto left = both.find("  right:");
+  both.insert(both.find("    hinge_stiffness", left), "  " + axes);
+  both.insert(both.find("    hinge_stiffness"), "    root_axes: {stroke: [2, 0, 1], hinge: [0, -3, 0]}\n");
+  const MavModel b = read_vehicle_file(write("tilt_both.yaml", both)).model;
+  for (int i = 0; i < 2; ++i) EXPECT_LT((a.wings[i].R_rb - b.wings[i].R_rb).norm(), 1e-15) << i;
+  // A hinge 1 mrad off perpendicular is squared up; further off, or a zero axis, is an error.
+  std::string near = t;
+  near.replace(near.find("hinge: [0, 3, 0]"), 16, "hinge: [0.0005, 1, 0]");
+  EXPECT_NEAR(read_vehicle_file(write("near.yaml", near)).model.wings[1].R_rb.row(1).dot(s), 0.0, 1e-15);
+  std::string off = t;
+  off.replace(off.find("hinge: [0, 3, 0]"), 16, "hinge: [0.1, 1, 0]");
+  EXPECT_NE(error_of(off).find("v.yaml:14: wing.root_axes: the stroke and hinge axes must be perpendicular (they are 84.89 deg apart)"),
+            std::string::npos) << error_of(off);
+  std::string zero = t;
+  zero.replace(zero.find("stroke: [2, 0, 1]"), 17, "stroke: [0, 0, 0]");
+  EXPECT_NE(error_of(zero).find("wing.root_axes: the stroke axis is zero"), std::string::npos) << error_of(zero);
+}
+
 TEST_F(VehicleFile, ALeftWingRootOnTheRightSideIsAnError) {
   const std::string both = with_both_wings("root: [6 mm, 2 mm, 0 mm]");  // left at y_b > 0
   EXPECT_NE(error_of(both).find("wings.left: root at y_b = 2 mm is on the right side"), std::string::npos);

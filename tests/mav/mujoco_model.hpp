@@ -55,7 +55,12 @@ inline std::string mjcf(const MavModel& m) {
   for (int i = 0; i < 2; ++i) {
     const WingParams& w = m.wings[i];
     const std::string n = std::to_string(i + 1);
-    x += "<body name='wing" + n + "' pos='" + fmt3(w.root_b, 1e3) + "'>";
+    // The root frame F_r (a tilted stroke plane or hinge): MuJoCo's body quat maps the child's
+    // coordinates to the parent's, v_b = R_rbᵀ v_r; the joints then act about F_r's x and y.
+    const Eigen::Quaterniond q_br(Mat3(w.R_rb.transpose()));
+    char quat[160];
+    std::snprintf(quat, sizeof quat, "%.17g %.17g %.17g %.17g", q_br.w(), q_br.x(), q_br.y(), q_br.z());
+    x += "<body name='wing" + n + "' pos='" + fmt3(w.root_b, 1e3) + "' quat='" + quat + "'>";
     x += "<joint name='phi" + n + "' type='hinge' axis='1 0 0'/>";
     x += "<joint name='theta" + n + "' type='hinge' axis='0 1 0' stiffness='" +
          fmt_number(w.hinge_stiffness * 1e12) + "'/>";  // N*m/rad -> mg*mm^2/s^2/rad

@@ -172,6 +172,40 @@ TEST(Clamped, ClampReactionClosesTheMomentumBalanceAndTheBodyStaysPut) {
   EXPECT_GT(peak, 1e-4);  // the balance carries about a weight and the wings' inertia
 }
 
+// A tilted stroke plane turns the wings' loads with it. With the body clamped, no gravity and no
+// body aerodynamics nothing else tells the root frame F_r from F_b, so turning both roots by β
+// about y_b (stroke axis [cos β, 0, sin β]) leaves the wing pitch as it was and turns the clamp
+// force by β: F_b = R_rbᵀ F_r. Checks the root frame through the kinematics, the QS strip
+// velocities and the added mass together (the MuJoCo reference checks the inertia alone).
+TEST(TiltedRoots, StrokePlaneTiltTurnsTheClampForceAndKeepsThePitch) {
+  config::MavCase level = config::load_mav_case(kClamped, {{"time.cycles", "1"}, {"gravity", "0"}});
+  level.model.aero.body.enabled = false;
+  config::MavCase tilted = level;
+  const double beta = 25 * constants::pi / 180;
+  const Mat3 R_rb = mav::root_frame(Vec3(std::cos(beta), 0, std::sin(beta)), Vec3::UnitY(), false);
+  tilted.model.vehicle.wings[1].R_rb = R_rb;
+  tilted.model.vehicle.wings[0].R_rb = mirrored(tilted.model.vehicle.wings[1]).R_rb;
+  EXPECT_TRUE(tilted.model.vehicle.wings[0].R_rb.isApprox(R_rb, 1e-15));  // M R_y M = R_y
+  const auto a = fly(level), b = fly(tilted);
+  ASSERT_EQ(a.size(), b.size());
+  double peak = 0, force_err = 0, pitch_err = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    peak = std::max(peak, a[n].clamp_force_0.norm());
+    force_err = std::max(force_err, (b[n].clamp_force_0 - R_rb.transpose() * a[n].clamp_force_0).norm());
+    for (int k : {kTheta1, kTheta2}) pitch_err = std::max(pitch_err, std::abs(b[n].q[k] - a[n].q[k]));
+  }
+  std::printf("  tilted 25 deg: clamp force %.2e of its peak %.3g N, pitch %.2e rad\n",
+              force_err / peak, peak, pitch_err);
+  EXPECT_GT(peak, 1e-4);
+  EXPECT_LT(force_err, 1e-10 * peak);
+  EXPECT_LT(pitch_err, 1e-10);
+  // And the force did turn: the level run's is not the tilted one's.
+  double turned = 0;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    turned = std::max(turned, (b[n].clamp_force_0 - a[n].clamp_force_0).norm());
+  EXPECT_GT(turned, 0.1 * peak);
+}
+
 TEST(Clamped, AMovingOrGroundedOrReducedClampedVehicleIsAnError) {
   EXPECT_NE(error_of(kClamped, {{"initial.velocity", "[0 m/s, 1 m/s, 0 m/s]"}}).find("a clamped body is at rest"),
             std::string::npos);

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 using units::Dimension;
 using flapsim::Mat3;
 using flapsim::Vec3;
-const Dimension kLength{"m"}, kMass{"kg"}, kInertia{"kg*m^2"}, kStiffness{"N*m/rad"};
+const Dimension kLength{"m"}, kMass{"kg"}, kInertia{"kg*m^2"}, kStiffness{"N*m/rad"}, kOne{"1"};
 
 // A point given as [x, y, z] (or [x, y] where z = 0 is the natural default: a wing's CoM).
 Vec3 point(const Node& n, const std::string& key, bool z_optional) {
@@ -68,12 +68,33 @@ mav::BodyParams parse_body(const Node& n) {
   return b;
 }
 
-// One wing in the wing tier's axes (x toward the LE, y outboard, z = x × y), root in F_b.
-mav::WingParams parse_wing(const Node& n, const std::string& base_dir) {
+// The wing's root frame from `root_axes: {stroke: [..], hinge: [..]}` in F_b (directions, the
+// hinge pointing outboard); absent, the dissertation's root frame parallel to F_b.
+Mat3 parse_root_axes(const Node& n, bool left) {
+  const auto ra = n.optional_child("root_axes");
+  if (!ra) return Mat3::Identity();
+  const auto axis = [&](const char* key, const Vec3& fallback) {
+    const auto v = ra->vector_or(key, kOne, 3, {fallback[0], fallback[1], fallback[2]});
+    return Vec3(v[0], v[1], v[2]);
+  };
+  const Vec3 stroke = axis("stroke", Vec3::UnitX());
+  const Vec3 hinge = axis("hinge", left ? Vec3(-Vec3::UnitY()) : Vec3(Vec3::UnitY()));
+  ra->finish();
+  try {
+    return mav::root_frame(stroke, hinge, left);
+  } catch (const ConfigError& e) {
+    ra->fail("", e.what());
+  }
+}
+
+// One wing in the wing tier's axes (x toward the LE, y outboard, z = x × y), root and root axes
+// in F_b.
+mav::WingParams parse_wing(const Node& n, const std::string& base_dir, bool left) {
   mav::WingParams w;
   w.planform = parse_planform(n.child("planform"), base_dir, std::nullopt);
   w.mass = n.quantity("mass", kMass, Bounds::positive());
   w.root_b = point(n, "root", false);
+  w.R_rb = parse_root_axes(n, left);
   w.hinge_stiffness = n.quantity("hinge_stiffness", kStiffness, Bounds::non_negative());
   const Node in = n.child("inertia");
   if (in.boolean_or("thin_plate", false)) {
@@ -131,18 +152,19 @@ VehicleDefinition parse_vehicle(const Node& n, const std::string& base_dir) {
     if (n.has("wings")) n.fail("wings", "give either 'wing' (mirrored) or 'wings' (left, right)");
     right = n.child("wing");
     left = right;
-    m.wings[1] = parse_wing(*right, base_dir);
+    m.wings[1] = parse_wing(*right, base_dir, false);
     m.wings[0] = mav::mirrored(m.wings[1]);
   } else {
     const Node ws = n.child("wings");
     left = ws.child("left");
     right = ws.child("right");
     // Both in wing axes; the left one's CoM and inertia go to F_1 (y_1 points inboard there),
-    // its root is in F_b as written.
-    const mav::WingParams l = parse_wing(*left, base_dir);
+    // its root and root axes are in F_b as written.
+    const mav::WingParams l = parse_wing(*left, base_dir, true);
     m.wings[0] = mav::mirrored(l);
     m.wings[0].root_b = l.root_b;
-    m.wings[1] = parse_wing(*right, base_dir);
+    m.wings[0].R_rb = l.R_rb;
+    m.wings[1] = parse_wing(*right, base_dir, false);
     ws.finish();
   }
   if (auto lim = n.optional_child("hinge_limit")) {  // (3.59) with the form of (2.23)

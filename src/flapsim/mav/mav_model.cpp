@@ -4,8 +4,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
+#include "flapsim/core/constants.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::mav {
@@ -74,7 +76,27 @@ WingParams mirrored(const WingParams& w) {
   o.inertia = M * w.inertia * M;
   o.root_b = M * w.root_b;
   o.com_i = M * w.com_i;
+  o.R_rb = M * w.R_rb * M;
   return o;
+}
+
+Mat3 root_frame(const Vec3& stroke_axis_b, const Vec3& hinge_axis_b, bool left) {
+  const double ns = stroke_axis_b.norm(), nh = hinge_axis_b.norm();
+  if (!(ns > 0)) throw ConfigError("the stroke axis is zero");
+  if (!(nh > 0)) throw ConfigError("the hinge axis is zero");
+  const Vec3 x = stroke_axis_b / ns;
+  Vec3 y = hinge_axis_b / nh;
+  const double off = std::abs(std::asin(std::clamp(x.dot(y), -1.0, 1.0)));
+  if (off > 1e-3)
+    throw ConfigError(fmt::format("the stroke and hinge axes must be perpendicular (they are "
+                                  "{:.4g} deg apart)", 90 - off * 180 / constants::pi));
+  y = (y - x.dot(y) * x).normalized();
+  if (left) y = -y;  // y_r points right on both sides (spec §0.3)
+  Mat3 R;
+  R.row(0) = x.transpose();
+  R.row(1) = y.transpose();
+  R.row(2) = x.cross(y).transpose();
+  return R;
 }
 
 Mat3 inertia_about_com(const Mat3& J_about_point, double mass, const Vec3& c) {
@@ -90,6 +112,8 @@ void validate(const MavModel& m) {
     if (!(w.mass > 0)) throw ConfigError(name + ": mass must be positive");
     check_inertia(w.inertia, name);
     if (w.hinge_stiffness < 0) throw ConfigError(name + ": hinge stiffness must be >= 0");
+    if (!(w.R_rb * w.R_rb.transpose()).isApprox(Mat3::Identity(), 1e-9) || w.R_rb.determinant() < 0)
+      throw ConfigError(name + ": the root frame is not a rotation");
     check_com_over_planform(w, i);
     check_root(m.body, w, i);
   }

@@ -38,6 +38,11 @@ BodyChart body_rate_chart(const Mat3& R_b) {
   return c;  // G = I, Ġ = 0
 }
 
+Mat3 wing_attitude(const WingParams& w, double phi, double theta) {
+  // The stroke and pitch rates stay those of (3.15): R_rb is constant, so Ṙ_i = -ω̃_rel R_i.
+  return rot_y(theta) * rot_x(phi) * w.R_rb;  // Eq. (A.1b), zero deviation
+}
+
 Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd) {
   return kinematics(m, q, qd, euler_chart(q.segment<3>(kPhiB), qd.segment<3>(kPhiB)));
 }
@@ -60,7 +65,7 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const 
     const int jf = flap_index(i), jp = pitch_index(i);
     const double phi = q[jf], tht = q[jp];
     const double ct = std::cos(tht), st = std::sin(tht);
-    k.R_w[i] = rot_y(tht) * rot_x(phi);  // Eq. (A.1b), zero deviation
+    k.R_w[i] = wing_attitude(w, phi, tht);
     k.T_w[i] << ct, 0, 0, 1, st, 0;      // Eq. (3.15)
     k.T_w_dot[i] << -st * qd[jp], 0, 0, 0, ct * qd[jp], 0;
     const Eigen::Vector2d Theta_i_dot(qd[jf], qd[jp]);

@@ -66,6 +66,10 @@ Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd);
 /// rates; only the chart reads them).
 Kinematics kinematics(const MavModel& m, const Vec10& q, const Vec10& qd, const BodyChart& chart);
 
+/// Wing attitude relative to the body, F_b -> F_i: R_i = R_y(θ) R_x(φ) R_rb (A.1b with zero
+/// deviation, after the constant root frame of a tilted stroke plane or hinge).
+Mat3 wing_attitude(const WingParams& w, double phi, double theta);
+
 /// Rate map T_b of Eq. (3.11): ω_b (F_b) = T_b [φ̇_b, θ̇_b, ψ̇_b]; singular at θ_b = ±π/2.
 Mat3 body_rate_map(double phi_b, double theta_b);
 

@@ -90,7 +90,8 @@ AveragedLoads inner_loop(const FrozenBodyWings& wings, double t0, double span, i
     const Mat3& R_b = s.chart.R_b;
     Vec3 f = L.loads.f_body_0, m = L.loads.tau_body_b;
     for (int i = 0; i < 2; ++i) {
-      const Mat3 R_i = rot_y(s.q[pitch_index(i)]) * rot_x(s.q[flap_index(i)]);  // (A.1b)
+      const Mat3 R_i = wing_attitude(wings.model().vehicle.wings[i], s.q[flap_index(i)],
+                                     s.q[pitch_index(i)]);  // (A.1b)
       f += L.loads.f_wing_0[i];
       // (3.41): the root force's moment about the CoM and the root moment, both in F_b.
       m += wings.model().vehicle.wings[i].root_b.cross(R_b * L.loads.f_wing_0[i]) + R_i.transpose() * L.loads.tau_wing_i[i];
