@@ -42,7 +42,7 @@ target_link_libraries(flapsim_cfd_io_lib_tests PRIVATE ${CGNS_LIBRARY})
 flapsim_cfd_test_module(cfd_generate cfd/generate/test_generators.cpp
   cfd/generate/test_wing_block.cpp)
 flapsim_cfd_test_module(cfd_io_text cfd/io/test_fluent.cpp cfd/io/test_plot3d.cpp
-  cfd/io/test_vtk_legacy.cpp cfd/io/test_vtu.cpp cfd/io/test_tecplot.cpp)
+  cfd/io/test_vtk_legacy.cpp cfd/io/test_vtu.cpp cfd/io/test_tecplot.cpp cfd/io/test_flow_checkpoint.cpp)
 flapsim_cfd_test_module(cfd_overset cfd/overset/test_donor_search.cpp
   cfd/overset/test_hole_cutting.cpp cfd/overset/test_assembly.cpp)
 # CFD tier (issue 5): the incompressible flow solver against exact solutions.

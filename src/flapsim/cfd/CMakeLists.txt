@@ -12,6 +12,8 @@ find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI REQUIRED COMPONENTS CXX)
+enable_language(C)  # FindHDF5 try-compiles a C program
+find_package(HDF5 REQUIRED COMPONENTS C)  # restart files (io/checkpoint_file)
 
 add_library(flapsim_cfd
   mesh/cell_type.cpp
@@ -66,13 +68,15 @@ add_library(flapsim_cfd
   flow_simulation.cpp
   io/flow_fields.cpp
   io/flow_run.cpp
+  io/checkpoint_file.cpp
+  io/flow_checkpoint.cpp
 )
 # Inlet and wall-velocity expressions of x, y, z, t in case files.
 find_package(muparser REQUIRED CONFIG)
 target_link_libraries(flapsim_cfd PRIVATE muparser::muparser)
 target_link_libraries(flapsim_cfd
   PUBLIC flapsim
-  PRIVATE flapsim_warnings ${GMSH_LIBRARY} ${CGNS_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX)
+  PRIVATE flapsim_warnings ${GMSH_LIBRARY} ${CGNS_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX HDF5::HDF5)
 target_include_directories(flapsim_cfd PRIVATE ${GMSH_INCLUDE_DIR} ${CGNS_INCLUDE_DIR}
   ${HYPRE_INCLUDE_DIR})
 target_compile_options(flapsim_cfd PRIVATE -fno-math-errno)

@@ -345,6 +345,8 @@ FlowSimulation::Snapshot FlowSimulation::save() {
   s.assembly = im.assembly;
   s.coupling = im.solver->overset();
   s.immersed_velocity = im.solver->immersed_velocity();
+  if (im.grid)
+    for (int b = 0; b < n_blocks(); ++b) s.grid_placements.push_back(im.grid->rigid_placement(b));
   return s;
 }
 
@@ -357,7 +359,7 @@ void FlowSimulation::restore(const Snapshot& s) {
     im.meshes[b].move_points(s.block_points[b]);
     if (im.grid) {
       if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), s.block_points[b]);
-      else im.grid->set_pose(static_cast<int>(b), s.poses[b]);
+      else im.grid->restore_rigid_placement(static_cast<int>(b), s.grid_placements[b]);
     }
     all.insert(all.end(), s.block_points[b].begin(), s.block_points[b].end());
   }
@@ -374,6 +376,69 @@ void FlowSimulation::restore(const Snapshot& s) {
     im.solver->set_immersed_velocity(s.immersed_velocity);
   }
   state_ = s.state;
+}
+
+FlowSimulation::Restart FlowSimulation::restart_data() {
+  Impl& im = *impl_;
+  im.solver->restart_linear_setup();
+  Restart r;
+  r.state = state_;
+  r.memory = im.solver->memory();
+  r.memory.geometry = fvm::FvGeometry{};  // rebuilt from the placement on resume
+  for (const auto& bm : im.meshes) r.block_points.push_back(bm.points());
+  r.poses = poses_;
+  r.immersed_velocity = im.solver->immersed_velocity();
+  if (im.grid)
+    for (int b = 0; b < n_blocks(); ++b) r.grid_placements.push_back(im.grid->rigid_placement(b));
+  return r;
+}
+
+void FlowSimulation::resume(const Restart& r) {
+  Impl& im = *impl_;
+  const auto fail = [&](const std::string& what) {
+    throw ConfigError(fmt::format("{}: the restart data do not fit this case: {}", case_.file, what));
+  };
+  if (r.block_points.size() != im.meshes.size())
+    fail(fmt::format("{} blocks saved, {} in the case", r.block_points.size(), im.meshes.size()));
+  for (std::size_t b = 0; b < im.meshes.size(); ++b)
+    if (r.block_points[b].size() != im.meshes[b].points().size())
+      fail(fmt::format("block '{}' has {} points, {} saved", case_.blocks[b].name,
+                       im.meshes[b].points().size(), r.block_points[b].size()));
+  if (r.poses.size() != im.meshes.size()) fail("a pose per block");
+  if (r.grid_placements.size() != (im.grid ? im.meshes.size() : 0u))
+    fail(fmt::format("{} overset placements saved for {} overset blocks", r.grid_placements.size(),
+                     im.grid ? im.meshes.size() : 0u));
+  const mesh::Mesh& m = im.join.mesh;
+  const auto n_cells = static_cast<std::size_t>(m.n_cells()), n_faces = static_cast<std::size_t>(m.n_faces());
+  if (r.state.velocity.size() != n_cells || r.state.pressure.size() != n_cells || r.state.flux.size() != n_faces)
+    fail(fmt::format("{} cells and {} faces saved, {} and {} in the case", r.state.velocity.size(),
+                     r.state.flux.size(), n_cells, n_faces));
+  std::vector<Vec3> all;
+  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+    im.meshes[b].move_points(r.block_points[b]);
+    if (im.grid) {
+      if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), r.block_points[b]);
+      else im.grid->restore_rigid_placement(static_cast<int>(b), r.grid_placements[b]);
+    }
+    all.insert(all.end(), r.block_points[b].begin(), r.block_points[b].end());
+  }
+  if (all != m.points()) im.join.mesh.move_points(std::move(all));
+  poses_ = r.poses;
+  state_ = r.state;
+  if (im.grid) {
+    // The assembly is a function of the placement: assembled afresh it is the one the run had.
+    im.assembly = overset::Assembly{};
+    im.grid->assemble(case_.assembly, im.assembly);
+    fvm::FlowState scratch = r.state;  // set_overset fills uncovered cells; the saved fields win
+    im.solver->set_overset(fvm::make_overset_coupling(im.assembly, im.join.cell_offsets), scratch);
+  }
+  fvm::FlowSolver::Memory memory = r.memory;
+  memory.geometry = fvm::FvGeometry::build(im.join.mesh, case_.model.discretisation.skewness_limit);
+  im.solver->restore(memory);
+  if (!immersed_blocks_.empty()) {
+    update_immersed(r.poses, 0.0);  // the owners; the velocities are the saved ones
+    im.solver->set_immersed_velocity(r.immersed_velocity);
+  }
 }
 
 }  // namespace flapsim::cfd

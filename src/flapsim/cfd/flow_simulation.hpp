@@ -111,6 +111,18 @@ class FlowSimulation {
   Snapshot save();
   void restore(const Snapshot& s);
 
+  /// What a restart file holds: the state from which the rest (geometry, overset assembly and
+  /// coupling, immersed-face owners) is rebuilt exactly; cfd/io/checkpoint writes it.
+  struct Restart;
+  /// The restart data of the current state. Like save(), it restarts the linear solvers'
+  /// preconditioner reuse, so that the run and a run resumed from this data continue alike.
+  Restart restart_data();
+  /// Returns a simulation built from the same case to the state of `r` (ConfigError if the
+  /// data belong to other meshes): the blocks to their saved placement, the grids re-assembled,
+  /// the fields and the solver's memory as saved. The steps after it repeat those after
+  /// restart_data() to the last bit.
+  void resume(const Restart& r);
+
  private:
   struct Impl;
   FlowCase case_;
@@ -135,6 +147,19 @@ struct FlowSimulation::Snapshot {
   overset::Assembly assembly;
   fvm::OversetCoupling coupling;
   std::vector<mesh::Vec3> immersed_velocity;
+  std::vector<overset::OversetGrid::RigidPlacement> grid_placements;
+};
+
+struct FlowSimulation::Restart {
+  fvm::FlowState state;
+  /// The solver's memory between steps; its geometry is rebuilt from the placement on resume.
+  fvm::FlowSolver::Memory memory;
+  std::vector<std::vector<mesh::Vec3>> block_points;
+  std::vector<mesh::RigidPose> poses;
+  std::vector<mesh::Vec3> immersed_velocity;
+  /// The overset grid's rigidly placed geometry per block (empty without overset, and for a
+  /// deformed block): its round-off depends on the placements before.
+  std::vector<overset::OversetGrid::RigidPlacement> grid_placements;
 };
 
 }  // namespace flapsim::cfd

@@ -68,9 +68,10 @@ TEST(FlowSimulation, RestoredSnapshotRepeatsTheNextStepsToTheLastBit) {
   EXPECT_GT(std::abs(a.moment.z()), 0.0);  // a rotating ellipse feels a moment
 }
 
-TEST(FlowSimulation, RestoredOversetSnapshotRepeatsTheNextStepsToRoundOff) {
-  // The overset grid maps a rigid block's geometry from its current placement (no recomputation),
-  // so a restore differs from the saved geometry by the round-off of that map: 1e-12 here.
+TEST(FlowSimulation, RestoredOversetSnapshotRepeatsTheNextStepsToTheLastBit) {
+  // The overset grid maps a rigid block's geometry from its previous placement (no
+  // recomputation), so its round-off depends on the path there: the snapshot keeps that geometry
+  // (OversetGrid::RigidPlacement). Without it the restored run differed by 1e-12.
   FlowSimulation sim(coarse_moving_cylinder());
   advance(sim, 3);
   const FlowSimulation::Snapshot snap = sim.save();
@@ -80,8 +81,8 @@ TEST(FlowSimulation, RestoredOversetSnapshotRepeatsTheNextStepsToRoundOff) {
   sim.restore(snap);
   advance(sim, 2);
   const Loads b = sim.loads("cylinder/wall", Vec3::Zero());
-  EXPECT_NEAR(a.total().x(), b.total().x(), 1e-8 * std::abs(a.total().x()));
-  EXPECT_LT(max_velocity_difference(u_a, sim.state().velocity), 1e-9 * 0.2 * 2 * M_PI * 0.05);
+  EXPECT_EQ(a.total().x(), b.total().x());
+  EXPECT_EQ(max_velocity_difference(u_a, sim.state().velocity), 0.0);
   EXPECT_GT(std::abs(a.total().x()), 0.0);
 }
 

@@ -612,6 +612,19 @@ void Mesh::move_points_rigidly(std::vector<Vec3> points, const Eigen::Matrix3d& 
   for (auto& x : cell_centroids_) x = rotation * x + translation;
 }
 
+void Mesh::restore_rigid_placement(std::vector<Vec3> points, std::vector<Vec3> face_centroids,
+                                   std::vector<Vec3> face_area_vectors, std::vector<Vec3> cell_centroids) {
+  if (points.size() != points_.size() || face_centroids.size() != face_centroids_.size() ||
+      face_area_vectors.size() != face_area_vectors_.size() || cell_centroids.size() != cell_centroids_.size())
+    throw MeshError(fmt::format("mesh '{}': a rigid placement of {} points, {} faces and {} cells for {}, {} and {}",
+                                name_, points.size(), face_centroids.size(), cell_centroids.size(),
+                                points_.size(), face_centroids_.size(), cell_centroids_.size()));
+  points_ = std::move(points);
+  face_centroids_ = std::move(face_centroids);
+  face_area_vectors_ = std::move(face_area_vectors);
+  cell_centroids_ = std::move(cell_centroids);
+}
+
 void Mesh::renumber_cells(std::span<const Index> new_index) {
   const Index nc = n_cells();
   if (static_cast<Index>(new_index.size()) != nc)

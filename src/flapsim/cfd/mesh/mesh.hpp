@@ -94,6 +94,8 @@ class Mesh {
   const Vec3& face_area_vector(Index f) const { return face_area_vectors_[f]; }
   double face_area(Index f) const { return face_area_vectors_[f].norm(); }
   const std::vector<Vec3>& cell_centroids() const { return cell_centroids_; }
+  const std::vector<Vec3>& face_centroids() const { return face_centroids_; }
+  const std::vector<Vec3>& face_area_vectors() const { return face_area_vectors_; }
   const std::vector<double>& cell_volumes() const { return cell_volumes_; }
   double total_volume() const;
 
@@ -105,6 +107,11 @@ class Mesh {
   /// update costs a few matrix-vector products per cell (volumes do not change).
   void move_points_rigidly(std::vector<Vec3> points, const Eigen::Matrix3d& rotation,
                            const Vec3& translation);
+  /// Puts back a rigid placement exactly as move_points_rigidly left it (restart files,
+  /// snapshots): the nodes and the mapped geometry, whose round-off depends on the path of
+  /// placements that led there. Throws MeshError for arrays of the wrong sizes.
+  void restore_rigid_placement(std::vector<Vec3> points, std::vector<Vec3> face_centroids,
+                               std::vector<Vec3> face_area_vectors, std::vector<Vec3> cell_centroids);
   /// Recomputes centroids, volumes, area vectors from the points.
   void update_geometry();
 

@@ -106,6 +106,23 @@ void OversetGrid::set_pose(int b, const mesh::RigidPose& pose) {
   locators_[static_cast<std::size_t>(b)].moved(pose, false);
 }
 
+OversetGrid::RigidPlacement OversetGrid::rigid_placement(int b) const {
+  const auto i = static_cast<std::size_t>(b);
+  if (deformed_[i]) return {};
+  const Mesh& m = meshes_[i];
+  return {poses_[i], m.face_centroids(), m.face_area_vectors(), m.cell_centroids()};
+}
+
+void OversetGrid::restore_rigid_placement(int b, const RigidPlacement& placed) {
+  const auto i = static_cast<std::size_t>(b);
+  if (placed.cell_centroids.empty()) return;
+  meshes_[i].restore_rigid_placement(mesh::moved_points(reference_[i], placed.pose), placed.face_centroids,
+                                     placed.face_area_vectors, placed.cell_centroids);
+  poses_[i] = placed.pose;
+  deformed_[i] = 0;
+  locators_[i].moved(placed.pose, false);
+}
+
 void OversetGrid::deform(int b, std::vector<Vec3> points) {
   meshes_[static_cast<std::size_t>(b)].move_points(std::move(points));  // throws before any change
   poses_[static_cast<std::size_t>(b)] = mesh::RigidPose{};

@@ -112,6 +112,18 @@ class OversetGrid {
   /// per-cell arrays).
   void assemble(const AssemblyOptions& options, Assembly& data);
 
+  /// A rigidly placed block's mapped geometry (Mesh::move_points_rigidly), whose round-off
+  /// depends on the placements before: what a snapshot or restart file keeps to continue
+  /// exactly. Empty for a deformed block (its geometry follows from its points).
+  struct RigidPlacement {
+    mesh::RigidPose pose;
+    std::vector<Vec3> face_centroids, face_area_vectors, cell_centroids;
+  };
+  RigidPlacement rigid_placement(int b) const;
+  /// Places block b as `placed` says, to the last bit (MeshError for arrays of another mesh);
+  /// an empty one (a deformed block) leaves the block to deform().
+  void restore_rigid_placement(int b, const RigidPlacement& placed);
+
   /// Drops last step's hosts: the next assembly starts cold (as at the first time step).
   void forget_history();
   /// Bytes held by the meshes, their reference points and the warm-start data.
