@@ -105,6 +105,9 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&)) 
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const InterruptedError& e) {
+    std::fprintf(stderr, "\nflapsim: %s\n", e.what());
+    return 130;  // the shell's code for a run stopped by SIGINT
   } catch (const Error& e) {
     std::fprintf(stderr, "\nflapsim: error: %s\n", e.what());
     return 1;

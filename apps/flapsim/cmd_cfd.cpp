@@ -9,6 +9,7 @@
 #include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/cfd/io/flow_run.hpp"
+#include "flapsim/core/error.hpp"
 
 namespace flapsim::cli {
 
@@ -16,6 +17,7 @@ namespace {
 
 struct CfdArgs {
   std::string case_file;
+  std::string restart;
   CommonOptions common;
 };
 
@@ -26,9 +28,14 @@ void register_cfd(CLI::App& app) {
   auto* cmd = app.add_subcommand("cfd", cfd_tier_description("cfd"));
   cmd->add_option("CASE", args->case_file, "Flow case file (YAML)")->required();
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");
+  cmd->add_option("--restart", args->restart,
+                  "Continue the run in this directory from its checkpoint.h5 (same case; a later time.end may be set)");
   cmd->callback([args] {
     cfd::FlowCase c = cfd::load_flow_case(args->case_file, args->common.overrides());
-    const std::string dir = args->common.out.empty() ? "runs/" + c.name : args->common.out;
+    if (!args->restart.empty() && !args->common.out.empty() && args->restart != args->common.out)
+      throw ConfigError("--restart continues a run in its own directory: give --restart DIR without --out");
+    const std::string dir = !args->restart.empty() ? args->restart
+                            : args->common.out.empty() ? "runs/" + c.name : args->common.out;
     if (!args->common.quiet) {
       long cells = 0;
       for (const auto& b : c.blocks) cells += b.mesh.n_cells();
@@ -39,7 +46,7 @@ void register_cfd(CLI::App& app) {
     const bool quiet = args->common.quiet;
     const auto r = cfd::io::run_flow_case(c, dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
-    });
+    }, {.restart = !args->restart.empty()});
     if (!quiet) {
       for (const auto& [patch, f] : r["forces"].items()) {
         if (f.contains("cd"))

@@ -49,6 +49,7 @@ add_library(flapsim
   core/units.cpp
   integrate/schemes.cpp
   io/csv_recorder.cpp
+  io/interrupt.cpp
   io/csv_table.cpp
   mav/body_presets.cpp
   mav/flight_aero.cpp

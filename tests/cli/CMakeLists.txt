@@ -268,6 +268,25 @@ flapsim_cli_test(cfd_immersed_block_takes_no_condition 1 [[blocks\.cylinder\.bou
   -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run "--set=blocks.cylinder.boundaries={outer: {type: wall}}")
 flapsim_cli_test(cfd_immersed_block_has_no_transition_width 1 [[blocks\.cylinder\.transition_width.*immersed.*does not apply]]
   -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run --set blocks.cylinder.transition_width=0.01)
+# Restart files (checkpoint: {every: N}, --restart DIR): restart_test.sh runs the moving overset
+# cylinder coarse and compares the restarted run with the uninterrupted one, bit for bit.
+set(RESTART_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh)
+flapsim_cli_test(cfd_restart_equals_the_uninterrupted_run 0 [[^$]]
+  -- bash ${RESTART_SCRIPT} equal ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
+flapsim_cli_test(cfd_sigkill_at_a_random_moment_loses_at_most_one_checkpoint_interval 0 [[^$]]
+  --stdout [[^killed after [0-9]+ steps]]
+  -- bash ${RESTART_SCRIPT} sigkill ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
+flapsim_cli_test(cfd_sigint_writes_a_restart_file_and_an_interrupted_summary 0 [[^$]]
+  -- bash ${RESTART_SCRIPT} sigint ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
+flapsim_cli_test(cfd_restart_without_a_checkpoint_is_named 1 [[^flapsim: error: .*/run: no checkpoint\.h5 to restart from]]
+  -- ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --restart @TMP@/run)
+flapsim_cli_test(cfd_restart_with_another_time_step_is_named 1
+  [[checkpoint\.h5: the checkpoint's time step is 0\.25 s, the case's 0\.5 s: a restart keeps the step]]
+  --pre "${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml -q --out @TMP@/run --set=blocks.background.generate.cells=[48,24] --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8 --set time.step=0.25s --set time.end=1s --set checkpoint.every=2"
+  -- ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --restart @TMP@/run "--set=blocks.background.generate.cells=[48,24]"
+     --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8 --set time.step=0.5s --set time.end=2s)
+flapsim_cli_test(cfd_checkpoint_of_a_steady_run_is_an_error 1 [[checkpoint\.every: restart files are written by unsteady runs]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run --set checkpoint.every=10)
 flapsim_cli_test(plot_flow_run_draws_residuals_and_fields 0 [[^$]] --stdout [[flow\.png]]
   --pre "${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run -q --set=blocks.cavity.generate.cells=[12,12]"
   --check "test -s @TMP@/run/plots/residuals.png && test -s @TMP@/run/plots/flow.png"

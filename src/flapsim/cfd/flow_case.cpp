@@ -293,6 +293,12 @@ FlowCase load_flow_case(const std::string& file,
     fc.output_every = o->integer_or("every", 0, 0, 100000000);
     o->finish();
   }
+  if (auto k = root.optional_child("checkpoint")) {
+    fc.checkpoint_every = k->integer_or("every", 0, 0, 100000000);
+    if (fc.checkpoint_every > 0 && fc.model.discretisation.time == fvm::TimeScheme::steady)
+      k->fail("every", "restart files are written by unsteady runs (time.scheme euler or bdf2)");
+    k->finish();
+  }
   if (auto f = root.optional_child("forces")) {
     const auto names = f->strings("patches");
     if (names.empty()) f->fail("patches", "list the wall patches to integrate, e.g. [cylinder]");

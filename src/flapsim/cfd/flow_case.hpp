@@ -45,6 +45,7 @@ struct FlowCase {
   mesh::Vec3 initial_velocity = mesh::Vec3::Zero();
   double initial_pressure = 0.0;
   int output_every = 0;     ///< steps (iterations for steady cases) between field files; 0: last only
+  int checkpoint_every = 0; ///< steps between restart files (unsteady runs); 0: none
   ForceSettings forces;
   std::vector<Probe> probes;
 };

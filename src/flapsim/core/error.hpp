@@ -38,4 +38,10 @@ class MeshError : public Error {
   using Error::Error;
 };
 
+/// A run stopped by SIGINT or SIGTERM at a safe point, its results and a restart file written.
+class InterruptedError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace flapsim

@@ -28,13 +28,25 @@ void FlowFieldWriter::write(long index, double series_value) {
       w.values.push_back(gr(1, 0) - gr(0, 1));
       st.values.push_back(cp.empty() ? 1.0 : static_cast<double>(cp.status[g]));
     }
-    const std::string name =
-        fmt::format("fields/{}_{:06d}.vtu", sim_.flow_case().blocks[static_cast<std::size_t>(b)].name, index);
+    const std::string name = file_name(b, index);
     const CellField fields[] = {u, p, w, st};
     write_vtu(dir_ / name, bm, fields);
     pvd_[static_cast<std::size_t>(b)].add(series_value, name);
   }
   ++written_;
+  series_.emplace_back(index, series_value);
+}
+
+std::string FlowFieldWriter::file_name(int block, long index) const {
+  return fmt::format("fields/{}_{:06d}.vtu", sim_.flow_case().blocks[static_cast<std::size_t>(block)].name, index);
+}
+
+void FlowFieldWriter::resume(const std::vector<std::pair<long, double>>& series) {
+  for (const auto& [index, value] : series) {
+    for (int b = 0; b < sim_.n_blocks(); ++b) pvd_[static_cast<std::size_t>(b)].add(value, file_name(b, index));
+    ++written_;
+    series_.emplace_back(index, value);
+  }
 }
 
 }  // namespace flapsim::cfd::io

@@ -18,12 +18,19 @@ class FlowFieldWriter {
   /// `series_value` (the time; steady runs: the iteration, so that ParaView does not stack them).
   void write(long index, double series_value);
   long written() const { return written_; }
+  /// The (index, series value) of every write so far, for a restart file.
+  const std::vector<std::pair<long, double>>& series() const { return series_; }
+  /// Continues the series of a run being resumed: its earlier writes (their files are there)
+  /// enter the .pvd files again, nothing is written to fields/.
+  void resume(const std::vector<std::pair<long, double>>& series);
 
  private:
   std::filesystem::path dir_;
   const FlowSimulation& sim_;
   std::vector<PvdWriter> pvd_;
   long written_ = 0;
+  std::vector<std::pair<long, double>> series_;
+  std::string file_name(int block, long index) const;
 };
 
 }  // namespace flapsim::cfd::io

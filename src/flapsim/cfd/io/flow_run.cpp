@@ -2,256 +2,404 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <memory>
+#include <numbers>
 
 #include <fmt/format.h>
 
 #include "flapsim/cfd/flow_simulation.hpp"
 #include "flapsim/cfd/fvm/forces.hpp"
+#include "flapsim/cfd/io/flow_checkpoint.hpp"
 #include "flapsim/cfd/io/flow_fields.hpp"
-#include "flapsim/cfd/mesh/mesh_union.hpp"
-#include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/stopwatch.hpp"
+#include "flapsim/io/interrupt.hpp"
 
 namespace flapsim::cfd::io {
 
 namespace fs = std::filesystem;
-using mesh::Index;
 using mesh::Vec3;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
+constexpr const char* kCheckpoint = "checkpoint.h5";
 
-std::ofstream open_csv(const fs::path& p) {
-  std::ofstream out(p);
+// A CSV file of the run: created with its header, or (restart) cut back to the length it had at
+// the checkpoint and continued.
+std::ofstream open_csv(const fs::path& p, const std::string& header, long resume_bytes) {
+  std::ofstream out;
+  if (resume_bytes < 0) {
+    out.open(p);
+    out << header;
+  } else {
+    std::error_code ec;
+    if (!fs::exists(p) || static_cast<long>(fs::file_size(p, ec)) < resume_bytes)
+      throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", p.string(),
+                                resume_bytes));
+    fs::resize_file(p, static_cast<std::uintmax_t>(resume_bytes), ec);
+    if (ec) throw IoError(fmt::format("{}: cannot cut back to the checkpoint: {}", p.string(), ec.message()));
+    out.open(p, std::ios::app);
+  }
   if (!out) throw IoError(fmt::format("{}: cannot write", p.string()));
   out.precision(10);
   return out;
 }
 
-}  // namespace
+std::string residual_header(bool steady) {
+  return std::string(steady ? "iteration" : "step") +
+         ",time[s],outer_iterations,momentum_x[1],momentum_y[1],momentum_z[1],continuity[1],"
+         "divergence_rms[1/s],momentum_linear_iterations,pressure_linear_iterations,"
+         "motion_assembly_time[s],flow_time[s]\n";
+}
 
-nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const FlowProgress& progress) {
-  const fs::path dir(dir_name);
-  std::error_code ec;
-  fs::create_directories(dir / "fields", ec);
-  if (ec) throw IoError(fmt::format("{}: cannot create the run directory: {}", dir_name, ec.message()));
-  const auto wall_start = Clock::now();
-  FlowSimulation sim(c);
-  const bool steady = sim.steady();
-  const std::size_t n_blocks = c.blocks.size();
-  const mesh::Mesh& m = sim.mesh();
-  const fvm::FlowSolver& solver = sim.solver();
-  const fvm::FlowState& state = sim.state();
-  const fvm::FlowModel& model = sim.flow_case().model;
-  const auto& immersed_blocks = sim.immersed_blocks();
+/// One flow run into its directory: the simulation, its files and the run's tallies.
+class FlowRun {
+ public:
+  FlowRun(FlowCase& c, const fs::path& dir, bool restart);
+  nlohmann::json run(const FlowProgress& progress);
 
-  nlohmann::json summary;
-  summary["case"] = c.file;
-  summary["name"] = c.name;
-  summary["cells"] = m.n_cells();
-  summary["dimension"] = m.dimension();
-  summary["mode"] = steady ? "steady" : "unsteady";
-  summary["linear_solvers"] = solver.linear_solver_names();
-  summary["resolved"] = c.resolved.values;
-  const std::size_t mesh_bytes = sim.mesh_memory_bytes();
-  summary["memory_bytes_per_cell"] =
-      static_cast<double>(solver.memory_bytes() + mesh_bytes) / static_cast<double>(m.n_cells());
-  nlohmann::json bcs = nlohmann::json::object();
-  for (std::size_t i = 0; i < m.patches().size(); ++i)
-    if (m.patches()[i].size > 0) bcs[m.patches()[i].name] = model.boundaries[i].description;
-  summary["boundaries"] = bcs;
-  nlohmann::json block_list = nlohmann::json::array();
-  for (std::size_t b = 0; b < n_blocks; ++b)
-    block_list.push_back({{"name", c.blocks[b].name}, {"cells", sim.block_mesh(static_cast<int>(b)).n_cells()},
-                          {"source", c.blocks[b].source}});
-  summary["blocks"] = block_list;
-  if (!immersed_blocks.empty()) summary["immersed_faces"] = solver.immersed_faces().size();
+ private:
+  nlohmann::json run_steady(const FlowProgress& progress);
+  nlohmann::json run_unsteady(const FlowProgress& progress);
+  std::string force_header() const;
+  void record_forces();
+  void write_residual(long index, const fvm::IterationReport& r);
+  void output(long index) { fields_.write(index, sim_.steady() ? static_cast<double>(index) : sim_.state().time); }
+  nlohmann::json finish(const std::string& status, const fvm::IterationReport& r);
+  void write_checkpoint(long step);
+  long resume();  ///< the step the checkpoint was written at
 
-  auto residuals = open_csv(dir / "residuals.csv");
-  residuals << (steady ? "iteration" : "step")
-            << ",time[s],outer_iterations,momentum_x[1],momentum_y[1],momentum_z[1],continuity[1],"
-               "divergence_rms[1/s],momentum_linear_iterations,pressure_linear_iterations,"
-               "motion_assembly_time[s],flow_time[s]\n";
-  auto forces = open_csv(dir / "forces.csv");
-  const bool coefficients = c.forces.reference_velocity > 0.0;
-  forces << "time[s]";
-  const char* unit_f = m.dimension() == 2 ? "N/m" : "N";
-  const char* unit_m = m.dimension() == 2 ? "N" : "N*m";
-  for (const auto& name : c.forces.patches) {
-    for (const char* part : {"pressure", "viscous", "total"})
-      for (const char* ax : {"x", "y", "z"}) forces << fmt::format(",{}_{}_f{}[{}]", name, part, ax, unit_f);
-    for (const char* ax : {"x", "y", "z"}) forces << fmt::format(",{}_m{}[{}]", name, ax, unit_m);
-    if (coefficients) forces << fmt::format(",{}_cd[1],{}_cl[1]", name, name);
-  }
-  std::vector<Vec3> probe_points;
-  for (const auto& p : c.probes) {
-    forces << fmt::format(",{}_p[Pa]", p.name);
-    probe_points.push_back(p.position);
-  }
-  forces << "\n";
-
-  std::vector<double> times, lift;
-  nlohmann::json last_forces = nlohmann::json::object();
-  auto record_forces = [&]() {
-    forces << state.time;
-    for (std::size_t k = 0; k < c.forces.patches.size(); ++k) {
-      const Loads pf = sim.loads(c.forces.patches[k], c.forces.moment_point);
-      for (const Vec3& v : {pf.pressure, pf.viscous, pf.total()}) forces << "," << v.x() << "," << v.y() << "," << v.z();
-      forces << "," << pf.moment.x() << "," << pf.moment.y() << "," << pf.moment.z();
-      nlohmann::json j;
-      j["force"] = {pf.total().x(), pf.total().y(), pf.total().z()};
-      j["pressure_force"] = {pf.pressure.x(), pf.pressure.y(), pf.pressure.z()};
-      j["viscous_force"] = {pf.viscous.x(), pf.viscous.y(), pf.viscous.z()};
-      j["moment"] = {pf.moment.x(), pf.moment.y(), pf.moment.z()};
-      if (coefficients) {
-        const double cd = fvm::force_coefficient(pf.total().dot(c.forces.drag_direction), c.model.fluid.density,
-                                                 c.forces.reference_velocity, c.forces.reference_length);
-        const double cl = fvm::force_coefficient(pf.total().dot(c.forces.lift_direction), c.model.fluid.density,
-                                                 c.forces.reference_velocity, c.forces.reference_length);
-        forces << "," << cd << "," << cl;
-        j["cd"] = cd;
-        j["cl"] = cl;
-        if (k == 0) {
-          times.push_back(state.time);
-          lift.push_back(cl);
-        }
-      }
-      last_forces[c.forces.patches[k]] = j;
-    }
-    if (!c.probes.empty()) {
-      nlohmann::json probes = nlohmann::json::object();
-      const std::vector<double> p = sim.pressure_at(probe_points);
-      for (std::size_t i = 0; i < c.probes.size(); ++i) {
-        forces << "," << p[i];
-        probes[c.probes[i].name] = p[i];
-      }
-      summary["probes"] = probes;
-    }
-    forces << "\n";
-    forces.flush();
-  };
-  double assembly_seconds = 0.0, flow_seconds = 0.0;
-  long linear_misses = 0;
+  FlowCase& c_;
+  fs::path dir_;
+  Clock::time_point wall_start_ = Clock::now();
+  double wall_before_ = 0.0;  ///< wall time of the run before its restart
+  FlowSimulation sim_;
+  FlowFieldWriter fields_;
+  nlohmann::json summary_;
+  std::ofstream residuals_, forces_;
+  bool coefficients_;
+  std::vector<Vec3> probe_points_;
+  long start_step_ = 0;
+  // Tallies over the run (kept in the restart file).
+  std::vector<double> times_, lift_;
+  nlohmann::json last_forces_ = nlohmann::json::object();
+  double assembly_seconds_ = 0.0, flow_seconds_ = 0.0, total_assembly_ = 0.0, total_flow_ = 0.0;
+  long linear_misses_ = 0;
   // Time steps whose outer iterations stopped at the cap before the tolerance: their fields carry
   // an iteration error that no time-step refinement removes (docs/theory/fvm.md, time order).
-  long steps_not_converged = 0;
-  auto write_residual = [&](long index, const fvm::IterationReport& r) {
-    linear_misses += r.linear_not_converged;
-    residuals << index << "," << state.time << "," << r.outer_iterations << "," << r.momentum_residual[0]
-              << "," << r.momentum_residual[1] << "," << r.momentum_residual[2] << ","
-              << r.continuity_residual << "," << r.divergence_rms << "," << r.momentum_iterations
-              << "," << r.pressure_iterations << "," << assembly_seconds << "," << flow_seconds << "\n";
-  };
-  FlowFieldWriter fields(dir, sim);
-  long max_chained_donors = sim.chained_donors();  // over the run's assemblies
-  auto output = [&](long index) {
-    // Steady runs are series in iterations: ParaView would stack datasets of equal time.
-    fields.write(index, steady ? static_cast<double>(index) : state.time);
-  };
-  auto finish_summary = [&](const std::string& status, const fvm::IterationReport& r) {
-    summary["status"] = status;
-    summary["time"] = state.time;
-    summary["steps"] = state.step;
-    summary["outer_iterations_last"] = r.outer_iterations;
-    summary["residuals"] = {{"momentum_x", r.momentum_residual[0]}, {"momentum_y", r.momentum_residual[1]},
-                            {"momentum_z", r.momentum_residual[2]}, {"continuity", r.continuity_residual},
-                            {"divergence_rms", r.divergence_rms}};
-    summary["converged"] = r.converged;
-    summary["forces"] = last_forces;
-    summary["field_files"] = fields.written();
-    // Linear solves that missed their tolerance in the last outer iteration of a step (steady:
-    // of every iteration); a few are harmless, many mean a badly conditioned system.
-    summary["linear_solves_not_converged"] = linear_misses;
-    const fvm::FvGeometry& geometry = sim.solver().geometry();
-    summary["mesh_quality"] = {
-        {"worst_non_orthogonality_deg", geometry.worst_non_orthogonality * 180.0 / std::numbers::pi},
-        {"skewness_limited_faces", geometry.skewness_limited_faces},
-        {"chained_donors", max_chained_donors}};
-    if (!steady) summary["steps_not_converged"] = steps_not_converged;
-    // A Strouhal number only for a lift that oscillates (amplitude above 1 % of the mean |c_D|
-    // and 1e-6), not for round-off.
-    double cl_lo = INFINITY, cl_hi = -INFINITY;
-    for (double v : lift) cl_lo = std::min(cl_lo, v), cl_hi = std::max(cl_hi, v);
-    double cd_mean = 0.0;
-    if (last_forces.size() > 0 && last_forces.begin()->contains("cd")) cd_mean = std::abs((*last_forces.begin())["cd"].get<double>());
-    const bool oscillates = lift.size() > 2 && 0.5 * (cl_hi - cl_lo) > std::max(1e-6, 0.01 * cd_mean);
-    if (!steady && oscillates && c.forces.reference_velocity > 0.0) {
-      const double f = fvm::dominant_frequency(times, lift);
-      if (f > 0.0) {
-        summary["lift_frequency_hz"] = f;
-        summary["strouhal"] = f * c.forces.reference_length / c.forces.reference_velocity;
+  long steps_not_converged_ = 0;
+  long max_chained_donors_ = 0;  // over the run's assemblies
+};
+
+FlowRun::FlowRun(FlowCase& c, const fs::path& dir, bool restart)
+    : c_(c), dir_(dir), sim_(c), fields_(dir, sim_), coefficients_(c.forces.reference_velocity > 0.0) {
+  const mesh::Mesh& m = sim_.mesh();
+  const fvm::FlowSolver& solver = sim_.solver();
+  summary_["case"] = c.file;
+  summary_["name"] = c.name;
+  summary_["cells"] = m.n_cells();
+  summary_["dimension"] = m.dimension();
+  summary_["mode"] = sim_.steady() ? "steady" : "unsteady";
+  summary_["linear_solvers"] = solver.linear_solver_names();
+  summary_["resolved"] = c.resolved.values;
+  summary_["memory_bytes_per_cell"] =
+      static_cast<double>(solver.memory_bytes() + sim_.mesh_memory_bytes()) / static_cast<double>(m.n_cells());
+  nlohmann::json bcs = nlohmann::json::object();
+  for (std::size_t i = 0; i < m.patches().size(); ++i)
+    if (m.patches()[i].size > 0) bcs[m.patches()[i].name] = sim_.flow_case().model.boundaries[i].description;
+  summary_["boundaries"] = bcs;
+  nlohmann::json block_list = nlohmann::json::array();
+  for (std::size_t b = 0; b < c.blocks.size(); ++b)
+    block_list.push_back({{"name", c.blocks[b].name}, {"cells", sim_.block_mesh(static_cast<int>(b)).n_cells()},
+                          {"source", c.blocks[b].source}});
+  summary_["blocks"] = block_list;
+  if (!sim_.immersed_blocks().empty()) summary_["immersed_faces"] = solver.immersed_faces().size();
+  for (const auto& p : c.probes) probe_points_.push_back(p.position);
+  max_chained_donors_ = sim_.chained_donors();
+  long residual_bytes = -1, force_bytes = -1;
+  if (restart) {
+    if (sim_.steady()) throw ConfigError(fmt::format("{}: a steady run cannot be restarted", c.file));
+    const CheckpointReader in(dir_ / kCheckpoint);
+    residual_bytes = static_cast<long>(in.number("run/residuals_bytes"));
+    force_bytes = static_cast<long>(in.number("run/forces_bytes"));
+  }
+  residuals_ = open_csv(dir_ / "residuals.csv", residual_header(sim_.steady()), residual_bytes);
+  forces_ = open_csv(dir_ / "forces.csv", force_header(), force_bytes);
+  if (restart) start_step_ = resume();
+}
+
+std::string FlowRun::force_header() const {
+  const char* unit_f = sim_.mesh().dimension() == 2 ? "N/m" : "N";
+  const char* unit_m = sim_.mesh().dimension() == 2 ? "N" : "N*m";
+  std::string h = "time[s]";
+  for (const auto& name : c_.forces.patches) {
+    for (const char* part : {"pressure", "viscous", "total"})
+      for (const char* ax : {"x", "y", "z"}) h += fmt::format(",{}_{}_f{}[{}]", name, part, ax, unit_f);
+    for (const char* ax : {"x", "y", "z"}) h += fmt::format(",{}_m{}[{}]", name, ax, unit_m);
+    if (coefficients_) h += fmt::format(",{}_cd[1],{}_cl[1]", name, name);
+  }
+  for (const auto& p : c_.probes) h += fmt::format(",{}_p[Pa]", p.name);
+  return h + "\n";
+}
+
+void FlowRun::record_forces() {
+  const fvm::FlowState& state = sim_.state();
+  forces_ << state.time;
+  for (std::size_t k = 0; k < c_.forces.patches.size(); ++k) {
+    const Loads pf = sim_.loads(c_.forces.patches[k], c_.forces.moment_point);
+    for (const Vec3& v : {pf.pressure, pf.viscous, pf.total()}) forces_ << "," << v.x() << "," << v.y() << "," << v.z();
+    forces_ << "," << pf.moment.x() << "," << pf.moment.y() << "," << pf.moment.z();
+    nlohmann::json j;
+    j["force"] = {pf.total().x(), pf.total().y(), pf.total().z()};
+    j["pressure_force"] = {pf.pressure.x(), pf.pressure.y(), pf.pressure.z()};
+    j["viscous_force"] = {pf.viscous.x(), pf.viscous.y(), pf.viscous.z()};
+    j["moment"] = {pf.moment.x(), pf.moment.y(), pf.moment.z()};
+    if (coefficients_) {
+      const double rho = c_.model.fluid.density, U = c_.forces.reference_velocity, L = c_.forces.reference_length;
+      const double cd = fvm::force_coefficient(pf.total().dot(c_.forces.drag_direction), rho, U, L);
+      const double cl = fvm::force_coefficient(pf.total().dot(c_.forces.lift_direction), rho, U, L);
+      forces_ << "," << cd << "," << cl;
+      j["cd"] = cd;
+      j["cl"] = cl;
+      if (k == 0) {
+        times_.push_back(state.time);
+        lift_.push_back(cl);
       }
     }
-    summary["wall_time_s"] = seconds_since(wall_start);
-    std::ofstream out(dir / "summary.json");
-    out << summary.dump(2) << "\n";
-    if (!out) throw IoError(fmt::format("{}: cannot write summary.json", dir_name));
-  };
+    last_forces_[c_.forces.patches[k]] = j;
+  }
+  if (!c_.probes.empty()) {
+    nlohmann::json probes = nlohmann::json::object();
+    const std::vector<double> p = sim_.pressure_at(probe_points_);
+    for (std::size_t i = 0; i < c_.probes.size(); ++i) {
+      forces_ << "," << p[i];
+      probes[c_.probes[i].name] = p[i];
+    }
+    summary_["probes"] = probes;
+  }
+  forces_ << "\n";
+  forces_.flush();
+}
 
+void FlowRun::write_residual(long index, const fvm::IterationReport& r) {
+  linear_misses_ += r.linear_not_converged;
+  residuals_ << index << "," << sim_.state().time << "," << r.outer_iterations << "," << r.momentum_residual[0]
+             << "," << r.momentum_residual[1] << "," << r.momentum_residual[2] << "," << r.continuity_residual
+             << "," << r.divergence_rms << "," << r.momentum_iterations << "," << r.pressure_iterations << ","
+             << assembly_seconds_ << "," << flow_seconds_ << "\n";
+}
+
+nlohmann::json FlowRun::finish(const std::string& status, const fvm::IterationReport& r) {
+  const fvm::FlowState& state = sim_.state();
+  summary_["status"] = status;
+  summary_["time"] = state.time;
+  summary_["steps"] = state.step;
+  summary_["outer_iterations_last"] = r.outer_iterations;
+  summary_["residuals"] = {{"momentum_x", r.momentum_residual[0]}, {"momentum_y", r.momentum_residual[1]},
+                           {"momentum_z", r.momentum_residual[2]}, {"continuity", r.continuity_residual},
+                           {"divergence_rms", r.divergence_rms}};
+  summary_["converged"] = r.converged;
+  summary_["forces"] = last_forces_;
+  summary_["field_files"] = fields_.written();
+  // Linear solves that missed their tolerance in the last outer iteration of a step (steady:
+  // of every iteration); a few are harmless, many mean a badly conditioned system.
+  summary_["linear_solves_not_converged"] = linear_misses_;
+  const fvm::FvGeometry& geometry = sim_.solver().geometry();
+  summary_["mesh_quality"] = {
+      {"worst_non_orthogonality_deg", geometry.worst_non_orthogonality * 180.0 / std::numbers::pi},
+      {"skewness_limited_faces", geometry.skewness_limited_faces},
+      {"chained_donors", max_chained_donors_}};
+  if (!sim_.steady()) summary_["steps_not_converged"] = steps_not_converged_;
+  if (start_step_ > 0) summary_["restarted_at_step"] = start_step_;
+  // A Strouhal number only for a lift that oscillates (amplitude above 1 % of the mean |c_D|
+  // and 1e-6), not for round-off.
+  double cl_lo = INFINITY, cl_hi = -INFINITY;
+  for (double v : lift_) cl_lo = std::min(cl_lo, v), cl_hi = std::max(cl_hi, v);
+  double cd_mean = 0.0;
+  if (last_forces_.size() > 0 && last_forces_.begin()->contains("cd"))
+    cd_mean = std::abs((*last_forces_.begin())["cd"].get<double>());
+  const bool oscillates = lift_.size() > 2 && 0.5 * (cl_hi - cl_lo) > std::max(1e-6, 0.01 * cd_mean);
+  if (!sim_.steady() && oscillates && c_.forces.reference_velocity > 0.0) {
+    const double f = fvm::dominant_frequency(times_, lift_);
+    if (f > 0.0) {
+      summary_["lift_frequency_hz"] = f;
+      summary_["strouhal"] = f * c_.forces.reference_length / c_.forces.reference_velocity;
+    }
+  }
+  summary_["wall_time_s"] = wall_before_ + seconds_since(wall_start_);
+  std::ofstream out(dir_ / "summary.json");
+  out << summary_.dump(2) << "\n";
+  if (!out) throw IoError(fmt::format("{}: cannot write summary.json", dir_.string()));
+  return summary_;
+}
+
+// The restart file: the simulation's restart data, and what the run needs to go on writing its
+// files as if it had not stopped (their lengths, the field series, the tallies).
+void FlowRun::write_checkpoint(long step) {
+  residuals_.flush();
+  forces_.flush();
+  CheckpointWriter out(dir_ / kCheckpoint);
+  write_restart(out, "flow", sim_.restart_data());
+  out.put_text("run/case_name", c_.name);
+  out.put("run/time_step", c_.time_step);
+  const std::int64_t counters[4] = {step, linear_misses_, steps_not_converged_, max_chained_donors_};
+  out.put("run/counters", std::span<const std::int64_t>(counters, 4));
+  out.put("run/residuals_bytes", static_cast<double>(residuals_.tellp()));
+  out.put("run/forces_bytes", static_cast<double>(forces_.tellp()));
+  const double seconds[3] = {total_assembly_, total_flow_, wall_before_ + seconds_since(wall_start_)};
+  out.put("run/seconds", std::span<const double>(seconds, 3));
+  out.put("run/lift_times", times_);
+  out.put("run/lift", lift_);
+  out.put_text("run/last_forces", last_forces_.dump());
+  out.put_text("run/probes", summary_.contains("probes") ? summary_["probes"].dump() : "null");
+  std::vector<double> field_index, field_value;
+  for (const auto& [i, v] : fields_.series()) field_index.push_back(static_cast<double>(i)), field_value.push_back(v);
+  out.put("run/field_index", field_index);
+  out.put("run/field_value", field_value);
+  out.commit();
+}
+
+long FlowRun::resume() {
+  const CheckpointReader in(dir_ / kCheckpoint);
+  const std::string name = in.text("run/case_name");
+  if (name != c_.name)
+    throw ConfigError(fmt::format("{}: the checkpoint is of case '{}', not '{}'", in.path().string(), name, c_.name));
+  const double dt = in.number("run/time_step");
+  if (dt != c_.time_step)
+    throw ConfigError(fmt::format("{}: the checkpoint's time step is {} s, the case's {} s: a restart keeps the step",
+                                  in.path().string(), dt, c_.time_step));
+  sim_.resume(read_restart(in, "flow"));
+  const auto counters = in.integers("run/counters");
+  const auto seconds = in.doubles("run/seconds");
+  const auto index = in.doubles("run/field_index"), value = in.doubles("run/field_value");
+  if (counters.size() != 4 || seconds.size() != 3 || index.size() != value.size())
+    throw IoError(fmt::format("{}: the run's tallies are malformed", in.path().string()));
+  linear_misses_ = counters[1];
+  steps_not_converged_ = counters[2];
+  max_chained_donors_ = counters[3];
+  total_assembly_ = seconds[0];
+  total_flow_ = seconds[1];
+  wall_before_ = seconds[2];
+  times_ = in.doubles("run/lift_times");
+  lift_ = in.doubles("run/lift");
+  last_forces_ = nlohmann::json::parse(in.text("run/last_forces"));
+  if (const auto probes = nlohmann::json::parse(in.text("run/probes")); !probes.is_null()) summary_["probes"] = probes;
+  std::vector<std::pair<long, double>> series;
+  for (std::size_t i = 0; i < index.size(); ++i) series.emplace_back(std::lround(index[i]), value[i]);
+  fields_.resume(series);
+  return counters[0];
+}
+
+nlohmann::json FlowRun::run(const FlowProgress& progress) {
+  return sim_.steady() ? run_steady(progress) : run_unsteady(progress);
+}
+
+nlohmann::json FlowRun::run_steady(const FlowProgress& progress) {
   output(0);
   fvm::IterationReport report;
-  double total_assembly = 0.0, total_flow = 0.0;
-  long it = 0;  // steady iterations done
+  long it = 0;  // iterations done
   try {
-    if (steady) {
-      const auto t0 = Clock::now();
-      report = sim.solve_steady([&](const fvm::IterationReport& r) {
-        ++it;
-        flow_seconds = seconds_since(t0);
-        write_residual(it, r);
-        if (c.output_every > 0 && it % c.output_every == 0) output(it);
-        if (progress && (it % 50 == 0 || r.converged))
-          progress(fmt::format("iteration {:6d}  momentum {:.3e} {:.3e}  continuity {:.3e}", it,
-                               r.momentum_residual[0], r.momentum_residual[1], r.continuity_residual));
-      });
-      total_flow = seconds_since(t0);
-      residuals.flush();
+    const auto t0 = Clock::now();
+    report = sim_.solve_steady([&](const fvm::IterationReport& r) {
+      ++it;
+      flow_seconds_ = seconds_since(t0);
+      write_residual(it, r);
+      if (c_.output_every > 0 && it % c_.output_every == 0) output(it);
+      if (progress && (it % 50 == 0 || r.converged))
+        progress(fmt::format("iteration {:6d}  momentum {:.3e} {:.3e}  continuity {:.3e}", it,
+                             r.momentum_residual[0], r.momentum_residual[1], r.continuity_residual));
+    });
+    total_flow_ = seconds_since(t0);
+    residuals_.flush();
+    record_forces();
+    output(it);
+  } catch (const Error& e) {
+    // Divergence: the fields of the last iteration that finished and a failed summary.
+    residuals_.flush();
+    output(it);
+    summary_["error"] = e.what();
+    finish("failed", report);
+    throw;
+  }
+  summary_["time_flow_s"] = total_flow_;
+  return finish("ok", report);
+}
+
+nlohmann::json FlowRun::run_unsteady(const FlowProgress& progress) {
+  const fvm::FlowState& state = sim_.state();
+  const long n_steps = std::lround((c_.end_time - c_.start_time) / c_.time_step);
+  if (start_step_ > n_steps)
+    throw ConfigError(fmt::format("{}: the checkpoint is at step {}, past the case's end ({} steps)", c_.file,
+                                  start_step_, n_steps));
+  if (start_step_ == 0) {
+    output(0);
+    record_forces();
+  }
+  const flapsim::io::InterruptGuard interrupts;
+  fvm::IterationReport report;
+  try {
+    for (long step = start_step_ + 1; step <= n_steps; ++step) {
+      const double t_new = c_.start_time + static_cast<double>(step) * c_.time_step;
+      const StepReport sr = sim_.advance(t_new, c_.time_step);
+      report = sr.flow;
+      if (!report.converged) ++steps_not_converged_;
+      max_chained_donors_ = std::max(max_chained_donors_, sim_.chained_donors());
+      assembly_seconds_ = sr.motion_assembly_seconds;
+      flow_seconds_ = sr.flow_seconds;
+      total_assembly_ += assembly_seconds_;
+      total_flow_ += flow_seconds_;
+      write_residual(step, report);
+      residuals_.flush();
       record_forces();
-      output(it);
-    } else {
-      const long n_steps = std::lround((c.end_time - c.start_time) / c.time_step);
-      record_forces();
-      for (long step = 1; step <= n_steps; ++step) {
-        const double t_new = c.start_time + static_cast<double>(step) * c.time_step;
-        const StepReport sr = sim.advance(t_new, c.time_step);
-        report = sr.flow;
-        if (!report.converged) ++steps_not_converged;
-        max_chained_donors = std::max(max_chained_donors, sim.chained_donors());
-        assembly_seconds = sr.motion_assembly_seconds;
-        flow_seconds = sr.flow_seconds;
-        total_assembly += assembly_seconds;
-        total_flow += flow_seconds;
-        write_residual(step, report);
-        residuals.flush();
-        record_forces();
-        if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) output(step);
-        if (progress)
-          progress(fmt::format("step {:6d}  t = {:.6g} s  outer {:3d}  momentum {:.3e} {:.3e}  continuity {:.3e}",
-                               step, state.time, report.outer_iterations, report.momentum_residual[0],
-                               report.momentum_residual[1], report.continuity_residual));
+      if ((c_.output_every > 0 && step % c_.output_every == 0) || step == n_steps) output(step);
+      if (c_.checkpoint_every > 0 && step % c_.checkpoint_every == 0) write_checkpoint(step);
+      if (progress)
+        progress(fmt::format("step {:6d}  t = {:.6g} s  outer {:3d}  momentum {:.3e} {:.3e}  continuity {:.3e}",
+                             step, state.time, report.outer_iterations, report.momentum_residual[0],
+                             report.momentum_residual[1], report.continuity_residual));
+      if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
+        if (c_.checkpoint_every == 0 || step % c_.checkpoint_every != 0) write_checkpoint(step);
+        output(step);
+        finish("interrupted", report);
+        throw InterruptedError(fmt::format(
+            "stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",
+            sig == SIGINT ? "SIGINT" : "SIGTERM", step, state.time, (dir_ / kCheckpoint).string(), dir_.string()));
       }
     }
+  } catch (const InterruptedError&) {
+    throw;
   } catch (const Error& e) {
     // Divergence, a refused motion or a failed assembly: the fields of the last step that
     // finished (the simulation is left there) and a failed summary.
-    residuals.flush();
-    output(steady ? it : state.step);
-    summary["error"] = e.what();
-    finish_summary("failed", report);
+    residuals_.flush();
+    output(state.step);
+    summary_["error"] = e.what();
+    finish("failed", report);
     throw;
   }
-  summary["time_motion_assembly_s"] = total_assembly;
-  summary["time_flow_s"] = total_flow;
-  if (total_assembly + total_flow > 0.0)
-    summary["motion_assembly_fraction"] = total_assembly / (total_assembly + total_flow);
-  finish_summary("ok", report);
-  return summary;
+  summary_["time_motion_assembly_s"] = total_assembly_;
+  summary_["time_flow_s"] = total_flow_;
+  if (total_assembly_ + total_flow_ > 0.0)
+    summary_["motion_assembly_fraction"] = total_assembly_ / (total_assembly_ + total_flow_);
+  return finish("ok", report);
+}
+
+}  // namespace
+
+nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const FlowProgress& progress,
+                             const FlowRunOptions& options) {
+  const fs::path dir(dir_name);
+  std::error_code ec;
+  if (options.restart && !fs::exists(dir / kCheckpoint))
+    throw IoError(fmt::format("{}: no {} to restart from", dir_name, kCheckpoint));
+  fs::create_directories(dir / "fields", ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create the run directory: {}", dir_name, ec.message()));
+  FlowRun run(c, dir, options.restart);
+  return run.run(progress);
 }
 
 }  // namespace flapsim::cfd::io

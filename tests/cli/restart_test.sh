@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Restart files of `flapsim cfd` end to end (tests/cli/CMakeLists.txt, cli.cfd_restart_*), on the
+# moving overset cylinder, coarse (40 steps of 0.25 s, about a second):
+#   restart_test.sh equal   FLAPSIM CASE TMP: a run stopped at step 20 and restarted equals the
+#                                              uninterrupted run (forces.csv and the last fields, bit for bit)
+#   restart_test.sh sigkill FLAPSIM CASE TMP: killed with SIGKILL at a random moment, restarted, it equals
+#                                              the uninterrupted run, and lost at most one checkpoint interval
+#   restart_test.sh sigint  FLAPSIM CASE TMP: SIGINT stops it with status 130, an "interrupted" summary
+#                                              and a restart file at the step it reached; the restart equals
+set -euo pipefail
+mode=$1 flapsim=$2 case=$3 tmp=$4
+every=4
+common=(--set "blocks.background.generate.cells=[48, 24]" --set blocks.cylinder.generate.n_around=32
+        --set blocks.cylinder.generate.n_radial=8 --set blocks.cylinder.generate.growth=1.2
+        --set time.step=0.25s --set checkpoint.every=$every --quiet)
+run() { "$flapsim" cfd "$case" "${common[@]}" "$@"; }
+fail() { echo "restart_test: $*" >&2; exit 1; }
+same() {  # the restarted run's files against the uninterrupted one's
+  cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
+  cmp -s "$tmp/whole/fields/cylinder_000040.vtu" "$tmp/cut/fields/cylinder_000040.vtu" ||
+    fail "the last cylinder fields differ"
+  cmp -s "$tmp/whole/fields/background_000040.vtu" "$tmp/cut/fields/background_000040.vtu" ||
+    fail "the last background fields differ"
+  # Everything but the timings (the last two columns) of residuals.csv.
+  diff -q <(cut -d, -f1-10 "$tmp/whole/residuals.csv") <(cut -d, -f1-10 "$tmp/cut/residuals.csv") >/dev/null ||
+    fail "residuals.csv differs"
+}
+run --set time.end=10s --out "$tmp/whole"
+case $mode in
+  equal)
+    run --set time.end=5s --out "$tmp/cut"
+    run --set time.end=10s --restart "$tmp/cut"
+    same
+    grep -q '"restarted_at_step": 20' "$tmp/cut/summary.json" || fail "summary.json does not say where it restarted"
+    ;;
+  sigkill)
+    common=("${common[@]/checkpoint.every=$every/checkpoint.every=1}")
+    # A simple command, so that $! is flapsim's own pid (a function would run in a subshell).
+    "$flapsim" cfd "$case" "${common[@]}" --set time.end=10s --out "$tmp/cut" &
+    pid=$!
+    sleep "$(( RANDOM % 2 )).$(( RANDOM % 10 ))"  # 0-1.9 s into a run of about 1.2 s (or past it)
+    kill -KILL $pid 2>/dev/null || true
+    wait $pid 2>/dev/null || true
+    done_steps=0
+    [ -f "$tmp/cut/residuals.csv" ] && done_steps=$(( $(wc -l <"$tmp/cut/residuals.csv") - 1 ))
+    if [ ! -f "$tmp/cut/checkpoint.h5" ]; then
+      # Killed before the first checkpoint: at most that one step is lost; nothing to restart.
+      [ "$done_steps" -le 1 ] || fail "no checkpoint after $done_steps steps"
+      echo "killed after $done_steps steps, before the first checkpoint"
+      exit 0
+    fi
+    [ ! -e "$tmp/cut/checkpoint.h5.tmp" ] || echo "(killed while writing a checkpoint: the last one is intact)"
+    run --set time.end=10s --out "$tmp/whole1"
+    run --set time.end=10s --restart "$tmp/cut"
+    at=$(sed -n 's/.*"restarted_at_step": \([0-9]*\).*/\1/p' "$tmp/cut/summary.json")
+    at=${at:-0}
+    [ $(( done_steps - at )) -le 1 ] || fail "killed after $done_steps steps, restarted at step $at: lost more than a checkpoint interval"
+    cmp -s "$tmp/whole1/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's (killed after $done_steps steps, restarted at $at)"
+    echo "killed after $done_steps steps, restarted at step $at"
+    ;;
+  sigint)
+    set +e
+    "$flapsim" cfd "$case" "${common[@]}" --set time.end=10s --out "$tmp/cut" 2>"$tmp/stderr" &
+    pid=$!
+    sleep 0.6
+    kill -INT $pid
+    wait $pid
+    status=$?
+    set -e
+    [ $status -eq 130 ] || fail "exit status $status after SIGINT (expected 130): $(cat "$tmp/stderr")"
+    grep -q "stopped by SIGINT after step .*continue with --restart" "$tmp/stderr" || fail "message: $(cat "$tmp/stderr")"
+    grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || fail "summary.json is not 'interrupted'"
+    run --set time.end=10s --restart "$tmp/cut"
+    cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
+    ;;
+  *) fail "unknown mode $mode" ;;
+esac
