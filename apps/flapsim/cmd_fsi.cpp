@@ -9,6 +9,7 @@
 
 #include "cli_app.hpp"
 #include "cli_common.hpp"
+#include "flapsim/core/error.hpp"
 #include "flapsim/fsi/io/fsi_run.hpp"
 
 namespace flapsim::cli {
@@ -17,6 +18,7 @@ namespace {
 
 struct FsiArgs {
   std::string case_file;
+  std::string restart;
   CommonOptions common;
 };
 
@@ -27,9 +29,14 @@ void register_fsi(CLI::App& app) {
   auto* cmd = app.add_subcommand("fsi", cfd_tier_description("fsi"));
   cmd->add_option("CASE", args->case_file, "Coupled case file (YAML)")->required();
   args->common.add_to(*cmd, "Run directory (default: runs/<case name>)");
+  cmd->add_option("--restart", args->restart,
+                  "Continue the run in this directory from its checkpoint.h5 (same case; a later time.end may be set)");
   cmd->callback([args] {
     const fsi::FsiCase c = fsi::load_fsi_case(args->case_file, args->common.overrides());
-    const std::string dir = args->common.out.empty() ? "runs/" + c.name : args->common.out;
+    if (!args->restart.empty() && !args->common.out.empty() && args->restart != args->common.out)
+      throw ConfigError("--restart continues a run in its own directory: give --restart DIR without --out");
+    const std::string dir = !args->restart.empty() ? args->restart
+                            : args->common.out.empty() ? "runs/" + c.name : args->common.out;
     const bool quiet = args->common.quiet;
     if (!quiet) {
       long cells = 0;
@@ -41,7 +48,7 @@ void register_fsi(CLI::App& app) {
     }
     const auto s = fsi::io::run_fsi_case(c, dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
-    });
+    }, !args->restart.empty());
     if (!quiet) {
       const auto& r = s["results"];
       if (r.contains("mean_lift[N/m]"))

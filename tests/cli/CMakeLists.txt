@@ -306,6 +306,18 @@ flapsim_cli_test(fsi_plot_draws_the_section_and_the_flow 0 [[^$]] --stdout [[sec
   --pre "${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run -q --set time.cycles=0.05 --set time.steps_per_cycle=120 --set flow.blocks.wing.generate.n_around=32 --set flow.blocks.wing.generate.n_radial=16 --set flow.blocks.wing.generate.growth=1.3"
   --check "test -s @TMP@/run/plots/section.png && test -s @TMP@/run/plots/residuals.png"
   -- ${FLAPSIM} plot @TMP@/run)
+# Restart files of coupled runs: the staggered air section (the moment extrapolation's samples)
+# and the strongly coupled water ellipse (BDF2's previous pitch), each stopped half-way and
+# restarted, equal the uninterrupted run bit for bit (tests/cli/restart_test.sh).
+flapsim_cli_test(fsi_staggered_section_restart_equals_the_uninterrupted_run 0 [[^$]]
+  -- bash ${RESTART_SCRIPT} fsi ${FLAPSIM} ${FSI}/passive_section_air.yaml @TMP@ time.cycles 0.125 0.25
+     --set time.steps_per_cycle=120 --set flow.blocks.wing.generate.n_around=32 --set flow.blocks.wing.generate.n_radial=16
+     --set flow.blocks.wing.generate.growth=1.3 --set output.every=15 --set checkpoint.every=10)
+flapsim_cli_test(fsi_strong_water_restart_equals_the_uninterrupted_run 0 [[^$]]
+  -- bash ${RESTART_SCRIPT} fsi ${FLAPSIM} ${FSI}/ellipse_free_decay.yaml @TMP@ time.end 10ms 20ms
+     --set flow.blocks.wing.generate.n_around=32 --set flow.blocks.wing.generate.n_radial=12 --set checkpoint.every=4)
+flapsim_cli_test(fsi_restart_without_a_checkpoint_is_named 1 [[^flapsim: error: .*/run: no checkpoint\.h5 to restart from]]
+  -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --restart @TMP@/run)
 flapsim_cli_test(fsi_staggered_water_diverges_and_keeps_its_results 1
   [[^flapsim: error: coupled pitch diverged at t = 0\.0[0-9]+ s: .*use coupling\.scheme: strong]]
   --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/timeseries.csv) -gt 20 && test -s @TMP@/run/fields/wing_000000.vtu && ! grep -qi nan @TMP@/run/timeseries.csv]]

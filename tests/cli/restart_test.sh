@@ -7,8 +7,23 @@
 #                                              the uninterrupted run, and lost at most one checkpoint interval
 #   restart_test.sh sigint  FLAPSIM CASE TMP: SIGINT stops it with status 130, an "interrupted" summary
 #                                              and a restart file at the step it reached; the restart equals
+#   restart_test.sh fsi FLAPSIM CASE TMP KEY CUT END [--set ...]: a coupled run (flapsim fsi) ended at
+#                                              KEY=CUT and restarted to KEY=END equals the run to END
+#                                              (timeseries.csv and forces.csv, bit for bit)
 set -euo pipefail
 mode=$1 flapsim=$2 case=$3 tmp=$4
+if [ "$mode" = fsi ]; then
+  key=$5 cut=$6 end=$7
+  shift 7
+  "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --out "$tmp/whole"
+  "$flapsim" fsi "$case" "$@" -q --set "$key=$cut" --out "$tmp/cut"
+  "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --restart "$tmp/cut"
+  for f in timeseries.csv forces.csv; do
+    cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || { echo "restart_test: $f differs from the uninterrupted run's" >&2; exit 1; }
+  done
+  grep -q '"restarted_at_step"' "$tmp/cut/summary.json" || { echo "restart_test: no restarted_at_step" >&2; exit 1; }
+  exit 0
+fi
 every=4
 common=(--set "blocks.background.generate.cells=[48, 24]" --set blocks.cylinder.generate.n_around=32
         --set blocks.cylinder.generate.n_radial=8 --set blocks.cylinder.generate.growth=1.2

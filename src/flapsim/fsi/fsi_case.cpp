@@ -241,6 +241,10 @@ FsiCase load_fsi_case(const std::string& file, const std::map<std::string, std::
     fc.output_every = out->integer_or("every", 0, 0, 1 << 30);
     out->finish();
   }
+  if (auto k = root.optional_child("checkpoint")) {
+    fc.checkpoint_every = k->integer_or("every", 0, 0, 1 << 30);
+    k->finish();
+  }
 
   std::optional<Node> qs_node = fc.wing ? std::nullopt : root.optional_child("qs");
   const Node flow = root.child("flow");

@@ -39,6 +39,7 @@ struct FsiCase {
   double frequency = 0.0;          ///< of the flapping profile [Hz] (0: none), for cycle averages
   double skip_cycles = 1.0;        ///< cycles left out of the averages
   int output_every = 0;            ///< steps between field files; 0: the last only
+  int checkpoint_every = 0;        ///< steps between restart files; 0: none
   /// QS loads evaluated along the run's own motion, side by side with the flow's (`qs:`).
   std::optional<SectionQs> qs;
 };

@@ -154,4 +154,30 @@ CoupledStep PitchCoupling::step(double dt) {
   return current_;
 }
 
+PitchCoupling::Restart PitchCoupling::restart_data() const {
+  Restart r;
+  r.time = current_.time;
+  r.state = current_.state;
+  r.previous = previous_;
+  r.has_previous = has_previous_;
+  r.history_t.assign(history_.t.begin(), history_.t.end());
+  r.history_moment.assign(history_.loads.begin(), history_.loads.end());
+  return r;
+}
+
+void PitchCoupling::resume(const Restart& r) {
+  if (r.time != sim_.time())
+    throw ConfigError(fmt::format("coupling resumed at t = {} s with the flow at t = {} s", r.time, sim_.time()));
+  if (r.history_t.size() != r.history_moment.size())
+    throw ConfigError("coupling restart data: moment samples and their times differ in number");
+  current_ = CoupledStep{};
+  current_.time = r.time;
+  current_.state = r.state;
+  measure(current_, hinge_loads(current_.time));
+  previous_ = r.previous;
+  has_previous_ = r.has_previous;
+  history_.clear();
+  for (std::size_t i = 0; i < r.history_t.size(); ++i) history_.push(r.history_t[i], r.history_moment[i]);
+}
+
 }  // namespace flapsim::fsi

@@ -65,6 +65,19 @@ class PitchCoupling {
   /// The latest step (after construction: the loads at the start).
   const CoupledStep& current() const { return current_; }
 
+  /// The structure's side of a restart file: the pitch at the last two times and the moment
+  /// samples of the extrapolation (3.43). The step's loads are measured again on resume.
+  struct Restart {
+    double time = 0.0;
+    PitchState state, previous;
+    bool has_previous = false;
+    std::vector<double> history_t, history_moment;
+  };
+  Restart restart_data() const;
+  /// Returns to `r`; the flow simulation must have been resumed to the same time first
+  /// (ConfigError otherwise).
+  void resume(const Restart& r);
+
  private:
   struct Rk4System;
   /// The structure's implicit step to t_new for the flow's moment there (BDF2, or implicit Euler

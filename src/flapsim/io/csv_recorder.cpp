@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <cstring>
+#include <filesystem>
 
 #include "flapsim/core/error.hpp"
 
@@ -19,7 +20,28 @@ CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>
   if (file_ == nullptr)
     throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
   buffer_ = fmt::format("{}\n", fmt::join(columns, ","));
+  bytes_ = static_cast<long>(buffer_.size());
   flush();
+}
+
+CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>& columns, Resume at)
+    : path_(path), columns_(columns), rows_(at.rows), bytes_(at.bytes), last_flush_(std::chrono::steady_clock::now()) {
+  const std::string header = fmt::format("{}\n", fmt::join(columns, ","));
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || static_cast<long>(size) < at.bytes || at.bytes < static_cast<long>(header.size()))
+    throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", path, at.bytes));
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(at.bytes), ec);
+  if (ec) throw IoError(fmt::format("{}: cannot cut back to the checkpoint: {}", path, ec.message()));
+  file_ = std::fopen(path.c_str(), "r+");
+  if (file_ == nullptr) throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  std::string head(header.size(), '\0');
+  if (std::fread(head.data(), 1, head.size(), file_) != head.size() || head != header) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw IoError(fmt::format("{}: its columns are not those of this run: cannot restart", path));
+  }
+  std::fseek(file_, 0, SEEK_END);
 }
 
 CsvRecorder::~CsvRecorder() {
@@ -46,12 +68,13 @@ void CsvRecorder::write(const std::vector<double>& row) {
   char line[32 * 64];
   std::size_t n = 0;
   for (std::size_t i = 0; i < row.size(); ++i) {
-    if (n + 32 > sizeof line) buffer_.append(line, n), n = 0;
+    if (n + 32 > sizeof line) buffer_.append(line, n), bytes_ += static_cast<long>(n), n = 0;
     if (i > 0) line[n++] = ',';
     n = static_cast<std::size_t>(std::to_chars(line + n, line + sizeof line, row[i]).ptr - line);
   }
   line[n++] = '\n';
   buffer_.append(line, n);
+  bytes_ += static_cast<long>(n);
   ++rows_;
   // The clock on every row (tens of ns beside the microseconds of formatting it): a slow writer,
   // one row a flow step, must reach the disk as often as a fast one.

@@ -15,6 +15,15 @@ class CsvRecorder {
  public:
   /// Opens (truncates) `path` and writes the header. Throws IoError if it cannot.
   CsvRecorder(const std::string& path, const std::vector<std::string>& columns);
+  /// Where a restarted run takes up a file: its length and rows at the checkpoint.
+  struct Resume {
+    long bytes = 0;
+    long rows = 0;
+  };
+  /// Continues `path` as it was at a checkpoint: cut back to `at.bytes` (what was written after
+  /// the checkpoint is dropped), the rows appended from there. IoError if the file is shorter or
+  /// its header is not `columns`.
+  CsvRecorder(const std::string& path, const std::vector<std::string>& columns, Resume at);
   ~CsvRecorder();
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
@@ -24,6 +33,8 @@ class CsvRecorder {
   void write(const std::vector<double>& row);
   void flush();
   long rows() const { return rows_; }
+  /// Where the file stands after flush(): for a restart file.
+  Resume position() const { return {bytes_, rows_}; }
 
  private:
   std::FILE* file_ = nullptr;
@@ -31,6 +42,7 @@ class CsvRecorder {
   std::vector<std::string> columns_;
   std::string buffer_;
   long rows_ = 0;
+  long bytes_ = 0;  ///< bytes written or buffered, header included
   std::chrono::steady_clock::time_point last_flush_;
 };
 

@@ -363,7 +363,7 @@ nlohmann::json FlowRun::run_unsteady(const FlowProgress& progress) {
                              report.momentum_residual[1], report.continuity_residual));
       if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
         if (c_.checkpoint_every == 0 || step % c_.checkpoint_every != 0) write_checkpoint(step);
-        output(step);
+        if (!(c_.output_every > 0 && step % c_.output_every == 0)) output(step);
         finish("interrupted", report);
         throw InterruptedError(fmt::format(
             "stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",

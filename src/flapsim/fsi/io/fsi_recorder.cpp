@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "flapsim/cfd/fvm/forces.hpp"
+#include "flapsim/core/error.hpp"
 
 namespace flapsim::fsi::io {
 
@@ -21,14 +22,48 @@ std::vector<std::string> residual_columns(int dimension) {
   return c;
 }
 
+// A CSV file of the run: new, or continued from where a restart file says it stood.
+flapsim::io::CsvRecorder open_csv(const std::string& path, const std::vector<std::string>& columns,
+                                  const cfd::io::CheckpointReader* resume, const std::string& key) {
+  if (resume == nullptr) return {path, columns};
+  const auto at = resume->integers("recorder/" + key);
+  if (at.size() != 2) throw IoError(fmt::format("{}: 'recorder/{}' is malformed", resume->path().string(), key));
+  return {path, columns, flapsim::io::CsvRecorder::Resume{at[0], at[1]}};
+}
+
+constexpr const char* kHistory[] = {"t", "lift", "drag", "power", "theta", "moment", "qs_lift", "qs_drag", "qs_moment"};
+
+std::vector<double>* history_column(CycleHistory& h, int k) {
+  std::vector<double>* all[] = {&h.t, &h.lift, &h.drag, &h.power, &h.theta, &h.moment, &h.qs_lift, &h.qs_drag,
+                                &h.qs_moment};
+  return all[k];
+}
+
 }  // namespace
 
 FsiRecorder::FsiRecorder(const std::string& dir, int dimension, const std::vector<std::string>& series_columns,
-                         const std::vector<std::string>& force_columns)
-    : series_(dir + "/timeseries.csv", series_columns),
-      forces_(dir + "/forces.csv", force_columns),
+                         const std::vector<std::string>& force_columns, const cfd::io::CheckpointReader* resume)
+    : series_(open_csv(dir + "/timeseries.csv", series_columns, resume, "timeseries")),
+      forces_(open_csv(dir + "/forces.csv", force_columns, resume, "forces")),
       dimension_(dimension),
-      residuals_(dir + "/residuals.csv", residual_columns(dimension)) {}
+      residuals_(open_csv(dir + "/residuals.csv", residual_columns(dimension), resume, "residuals")) {
+  if (resume == nullptr) return;
+  for (int k = 0; k < 9; ++k) *history_column(history_, k) = resume->doubles(std::string("recorder/history/") + kHistory[k]);
+  work_ = resume->number("recorder/work");
+}
+
+void FsiRecorder::save(cfd::io::CheckpointWriter& out) {
+  flush();
+  const auto put = [&](const char* key, const flapsim::io::CsvRecorder& r) {
+    const std::int64_t at[2] = {r.position().bytes, r.position().rows};
+    out.put(std::string("recorder/") + key, std::span<const std::int64_t>(at, 2));
+  };
+  put("timeseries", series_);
+  put("forces", forces_);
+  put("residuals", residuals_);
+  for (int k = 0; k < 9; ++k) out.put(std::string("recorder/history/") + kHistory[k], *history_column(history_, k));
+  out.put("recorder/work", work_);
+}
 
 void FsiRecorder::residual(long step, const CoupledStep& s) {
   const auto& r = s.flow.flow;

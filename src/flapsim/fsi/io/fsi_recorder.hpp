@@ -12,10 +12,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flapsim/cfd/io/checkpoint_file.hpp"
 #include "flapsim/fsi/fsi_case.hpp"
 #include "flapsim/io/csv_recorder.hpp"
 
 namespace flapsim::fsi::io {
+
+/// What the cycle averages need of every recorded step (the qs_ vectors: QS side by side only).
+struct CycleHistory {
+  std::vector<double> t, lift, drag, power, theta, moment;
+  std::vector<double> qs_lift, qs_drag, qs_moment;
+};
 
 class FsiRecorder {
  public:
@@ -29,27 +36,29 @@ class FsiRecorder {
   /// Appends the step's flow convergence to residuals.csv.
   void residual(long step, const CoupledStep& s);
   void flush();
+  /// Flushes the files and writes where they stand, and the cycle history, under "recorder/".
+  void save(cfd::io::CheckpointWriter& out);
 
  protected:
+  /// `resume`: a restart file to continue the files and the history from (null: a new run).
   FsiRecorder(const std::string& dir, int dimension, const std::vector<std::string>& series_columns,
-              const std::vector<std::string>& force_columns);
+              const std::vector<std::string>& force_columns, const cfd::io::CheckpointReader* resume);
   flapsim::io::CsvRecorder series_, forces_;
+  CycleHistory history_;
+  double work_ = 0.0;  ///< drive work so far [J] (3D wing)
 
  private:
   int dimension_;
   flapsim::io::CsvRecorder residuals_;
 };
 
-/// The recorder of a section case (`section:`).
-std::unique_ptr<FsiRecorder> make_section_recorder(const std::string& dir, const FsiCase& c);
+/// The recorder of a section case (`section:`); `resume` as for FsiRecorder.
+std::unique_ptr<FsiRecorder> make_section_recorder(const std::string& dir, const FsiCase& c,
+                                                   const cfd::io::CheckpointReader* resume = nullptr);
 /// The recorder of a 3D wing case (`wing:`) for the body the run couples.
-std::unique_ptr<FsiRecorder> make_wing_recorder(const std::string& dir, const FsiCase& c, const WingBody& body);
+std::unique_ptr<FsiRecorder> make_wing_recorder(const std::string& dir, const FsiCase& c, const WingBody& body,
+                                                const cfd::io::CheckpointReader* resume = nullptr);
 
-/// What the cycle averages need of every recorded step (the qs_ vectors: QS side by side only).
-struct CycleHistory {
-  std::vector<double> t, lift, drag, power, theta, moment;
-  std::vector<double> qs_lift, qs_drag, qs_moment;
-};
 /// Units of the result keys ("N/m" for a section, "N" for a wing).
 struct CycleUnits {
   std::string force, power, moment;

@@ -7,8 +7,12 @@
 
 #include <fmt/format.h>
 
+#include <csignal>
+
+#include "flapsim/cfd/io/flow_checkpoint.hpp"
 #include "flapsim/cfd/io/flow_fields.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/interrupt.hpp"
 #include "flapsim/core/stopwatch.hpp"
 #include "flapsim/fsi/io/fsi_recorder.hpp"
 #include "flapsim/io/run_directory.hpp"
@@ -18,15 +22,91 @@ namespace flapsim::fsi::io {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiProgress& progress) {
+namespace {
+
+constexpr const char* kCheckpoint = "checkpoint.h5";
+
+struct Tallies {
+  double flow_total = 0.0, coupling_total = 0.0, wall = 0.0;
+  long subiterations_total = 0, steps_not_converged = 0;
+};
+
+void write_checkpoint(const fs::path& file, const FsiCase& c, long step, cfd::FlowSimulation& sim,
+                      const PitchCoupling& coupling, FsiRecorder& recorder, const cfd::io::FlowFieldWriter& fields,
+                      const Tallies& t) {
+  cfd::io::CheckpointWriter out(file);
+  cfd::io::write_restart(out, "flow", sim.restart_data());
+  const PitchCoupling::Restart r = coupling.restart_data();
+  const double structure[6] = {r.time, r.state.theta, r.state.theta_dot, r.previous.theta, r.previous.theta_dot,
+                               r.has_previous ? 1.0 : 0.0};
+  out.put("structure/state", std::span<const double>(structure, 6));
+  out.put("structure/history_t", r.history_t);
+  out.put("structure/history_moment", r.history_moment);
+  recorder.save(out);
+  out.put_text("run/case_name", c.name);
+  out.put("run/time_step", c.time_step);
+  const std::int64_t counters[3] = {step, t.subiterations_total, t.steps_not_converged};
+  out.put("run/counters", std::span<const std::int64_t>(counters, 3));
+  const double seconds[3] = {t.flow_total, t.coupling_total, t.wall};
+  out.put("run/seconds", std::span<const double>(seconds, 3));
+  std::vector<double> index, value;
+  for (const auto& [i, v] : fields.series()) index.push_back(static_cast<double>(i)), value.push_back(v);
+  out.put("run/field_index", index);
+  out.put("run/field_value", value);
+  out.commit();
+}
+
+// The run's side of a restart: the flow and the structure back at the checkpoint, the field
+// series re-entered; returns the step it was written at.
+long resume(const cfd::io::CheckpointReader& in, const FsiCase& c, cfd::FlowSimulation& sim, PitchCoupling& coupling,
+            cfd::io::FlowFieldWriter& fields, Tallies& t) {
+  const std::string name = in.text("run/case_name");
+  if (name != c.name)
+    throw ConfigError(fmt::format("{}: the checkpoint is of case '{}', not '{}'", in.path().string(), name, c.name));
+  if (const double dt = in.number("run/time_step"); dt != c.time_step)
+    throw ConfigError(fmt::format("{}: the checkpoint's time step is {} s, the case's {} s: a restart keeps the step",
+                                  in.path().string(), dt, c.time_step));
+  sim.resume(cfd::io::read_restart(in, "flow"));
+  const auto s = in.doubles("structure/state");
+  const auto counters = in.integers("run/counters");
+  const auto seconds = in.doubles("run/seconds");
+  const auto index = in.doubles("run/field_index"), value = in.doubles("run/field_value");
+  if (s.size() != 6 || counters.size() != 3 || seconds.size() != 3 || index.size() != value.size())
+    throw IoError(fmt::format("{}: the run's tallies are malformed", in.path().string()));
+  PitchCoupling::Restart r;
+  r.time = s[0];
+  r.state = {s[1], s[2]};
+  r.previous = {s[3], s[4]};
+  r.has_previous = s[5] != 0.0;
+  r.history_t = in.doubles("structure/history_t");
+  r.history_moment = in.doubles("structure/history_moment");
+  coupling.resume(r);
+  t.subiterations_total = counters[1];
+  t.steps_not_converged = counters[2];
+  t.flow_total = seconds[0];
+  t.coupling_total = seconds[1];
+  t.wall = seconds[2];
+  std::vector<std::pair<long, double>> series;
+  for (std::size_t i = 0; i < index.size(); ++i) series.emplace_back(std::lround(index[i]), value[i]);
+  fields.resume(series);
+  return counters[0];
+}
+
+}  // namespace
+
+nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiProgress& progress, bool restart) {
   const auto wall_start = Clock::now();
+  const fs::path checkpoint = fs::path(dir) / kCheckpoint;
+  if (restart && !fs::exists(checkpoint))
+    throw IoError(fmt::format("{}: no {} to restart from", dir, kCheckpoint));
   flapsim::io::prepare_run_directory(dir, c.file);
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "fields", ec);
   if (ec) throw IoError(fmt::format("{}: cannot create the fields folder: {}", dir, ec.message()));
+  Tallies tallies;
   auto summary_of = [&](const std::string& status, const std::string& message) {
     return flapsim::io::summary_head("fsi", status, message, c.file, c.overrides, c.resolved.values, c.name,
-                                     c.resolved.units, seconds_since(wall_start));
+                                     c.resolved.units, tallies.wall + seconds_since(wall_start));
   };
   flapsim::io::write_summary(dir, summary_of("running", ""));
 
@@ -59,16 +139,26 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   cfd::FlowSimulation& sim = *sim_ptr;
   PitchCoupling& coupling = *coupling_ptr;
 
+  std::unique_ptr<cfd::io::CheckpointReader> in;
+  if (restart) in = std::make_unique<cfd::io::CheckpointReader>(checkpoint);
   const std::unique_ptr<FsiRecorder> recorder_ptr =
-      wing_body ? make_wing_recorder(dir, c, *wing_body) : make_section_recorder(dir, c);
+      wing_body ? make_wing_recorder(dir, c, *wing_body, in.get()) : make_section_recorder(dir, c, in.get());
   FsiRecorder& recorder = *recorder_ptr;
   cfd::io::FlowFieldWriter fields(dir, sim);
   const long n_steps = std::lround((c.end_time - t0) / c.time_step);
   const double period = c.frequency > 0.0 ? 1.0 / c.frequency : 0.0;
-  long step = 0;
-  double flow_total = 0.0, coupling_total = 0.0;
-  long subiterations_total = 0;
-  long steps_not_converged = 0;
+  long step = 0, start_step = 0;
+  if (in) {
+    start_step = resume(*in, c, sim, coupling, fields, tallies);
+    in.reset();
+    if (start_step > n_steps)
+      throw ConfigError(fmt::format("{}: the checkpoint is at step {}, past the case's end ({} steps)", c.file,
+                                    start_step, n_steps));
+  }
+  double& flow_total = tallies.flow_total;
+  double& coupling_total = tallies.coupling_total;
+  long& subiterations_total = tallies.subiterations_total;
+  long& steps_not_converged = tallies.steps_not_converged;
   auto finish = [&](const std::string& status, const std::string& message) {
     recorder.flush();
     nlohmann::json s = summary_of(status, message);
@@ -81,14 +171,23 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     r["time_coupling_s"] = coupling_total;
     if (flow_total + coupling_total > 0.0) r["coupling_fraction"] = coupling_total / (flow_total + coupling_total);
     r["cells"] = sim.mesh().n_cells();
+    if (start_step > 0) r["restarted_at_step"] = start_step;
     flapsim::io::write_summary(dir, s);
     return s;
   };
 
-  fields.write(0, t0);
-  recorder.record(coupling.current(), sim);
+  if (start_step == 0) {
+    fields.write(0, t0);
+    recorder.record(coupling.current(), sim);
+  }
+  const flapsim::io::InterruptGuard interrupts;
+  auto save = [&](long at) {
+    Tallies t = tallies;
+    t.wall += seconds_since(wall_start);
+    write_checkpoint(checkpoint, c, at, sim, coupling, recorder, fields, t);
+  };
   try {
-    for (step = 1; step <= n_steps; ++step) {
+    for (step = start_step + 1; step <= n_steps; ++step) {
       const CoupledStep& s = coupling.step(c.time_step);
       flow_total += s.flow.flow_seconds;
       coupling_total += s.coupling_seconds;
@@ -97,9 +196,10 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
       recorder.record(s, sim);
       recorder.residual(step, s);
       if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) fields.write(step, s.time);
+      if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) save(step);
       if (progress) {
         const double elapsed = seconds_since(wall_start);
-        const double left = elapsed / static_cast<double>(step) * static_cast<double>(n_steps - step);
+        const double left = elapsed / static_cast<double>(step - start_step) * static_cast<double>(n_steps - step);
         progress(fmt::format("step {:6d}/{}  t = {:.6g} s{}  pitch {:8.3f} deg  sub-it {:2d}  outer {:3d}  "
                              "continuity {:.2e}  left {:.0f} s",
                              step, n_steps, s.time,
@@ -107,8 +207,18 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
                              s.state.theta * 180.0 / M_PI, s.subiterations, s.flow.flow.outer_iterations,
                              s.flow.flow.continuity_residual, left));
       }
+      if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
+        if (c.checkpoint_every == 0 || step % c.checkpoint_every != 0) save(step);
+        if (!(c.output_every > 0 && step % c.output_every == 0)) fields.write(step, s.time);
+        finish("interrupted", fmt::format("stopped by {} after step {}", sig == SIGINT ? "SIGINT" : "SIGTERM", step));
+        throw InterruptedError(fmt::format(
+            "stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",
+            sig == SIGINT ? "SIGINT" : "SIGTERM", step, s.time, checkpoint.string(), dir));
+      }
     }
     --step;
+  } catch (const InterruptedError&) {
+    throw;
   } catch (const Error& e) {
     --step;
     try {

@@ -27,8 +27,8 @@ std::pair<double, double> lift_drag(const Vec3& force, const Vec3& e_stroke, dou
 // The CSV files of a coupled run and the history of what they hold.
 class SectionRecorder final : public FsiRecorder {
  public:
-  SectionRecorder(const std::string& dir, const FsiCase& c)
-      : FsiRecorder(dir, 2, columns(c), force_columns(c)), c_(c) {}
+  SectionRecorder(const std::string& dir, const FsiCase& c, const cfd::io::CheckpointReader* resume)
+      : FsiRecorder(dir, 2, columns(c), force_columns(c), resume), c_(c) {}
 
   void record(const CoupledStep& s, const cfd::FlowSimulation& sim) override {
     const SectionModel& m = c_.section;
@@ -46,9 +46,9 @@ class SectionRecorder final : public FsiRecorder {
       const SectionQsLoads q = section_qs_loads(*c_.qs, m, s.time, s.state, s.theta_ddot);
       const auto [q_lift, q_drag] = lift_drag(q.force_0, m.stroke_direction, phi.rate);
       row_.insert(row_.end(), {q_lift, q_drag, q.moment_hinge, q.alpha});
-      h_.qs_lift.push_back(q_lift);
-      h_.qs_drag.push_back(q_drag);
-      h_.qs_moment.push_back(q.moment_hinge);
+      history_.qs_lift.push_back(q_lift);
+      history_.qs_drag.push_back(q_drag);
+      history_.qs_moment.push_back(q.moment_hinge);
     }
     series_.write(row_);
     row_ = {s.time};
@@ -57,16 +57,16 @@ class SectionRecorder final : public FsiRecorder {
       row_.insert(row_.end(), {l.pressure.x(), l.pressure.y(), l.viscous.x(), l.viscous.y(), l.moment.z()});
     }
     forces_.write(row_);
-    h_.t.push_back(s.time);
-    h_.lift.push_back(lift);
-    h_.drag.push_back(drag);
-    h_.power.push_back(power);
-    h_.theta.push_back(s.state.theta);
-    h_.moment.push_back(s.moment_fluid);
+    history_.t.push_back(s.time);
+    history_.lift.push_back(lift);
+    history_.drag.push_back(drag);
+    history_.power.push_back(power);
+    history_.theta.push_back(s.state.theta);
+    history_.moment.push_back(s.moment_fluid);
   }
 
   nlohmann::json results() const override {
-    return cycle_results(h_, c_, c_.section.rest_angle, c_.qs.has_value(), {"N/m", "W/m", "N*m/m"});
+    return cycle_results(history_, c_, c_.section.rest_angle, c_.qs.has_value(), {"N/m", "W/m", "N*m/m"});
   }
 
  private:
@@ -84,14 +84,14 @@ class SectionRecorder final : public FsiRecorder {
   }
 
   const FsiCase& c_;
-  CycleHistory h_;
   std::vector<double> row_;
 };
 
 }  // namespace
 
-std::unique_ptr<FsiRecorder> make_section_recorder(const std::string& dir, const FsiCase& c) {
-  return std::make_unique<SectionRecorder>(dir, c);
+std::unique_ptr<FsiRecorder> make_section_recorder(const std::string& dir, const FsiCase& c,
+                                                   const cfd::io::CheckpointReader* resume) {
+  return std::make_unique<SectionRecorder>(dir, c, resume);
 }
 
 }  // namespace flapsim::fsi::io

@@ -44,8 +44,9 @@ std::vector<std::string> wing_force_columns(const FsiCase& c) {
 
 class WingRecorder final : public FsiRecorder {
  public:
-  WingRecorder(const std::string& dir, const FsiCase& c, const WingBody& body)
-      : FsiRecorder(dir, 3, wing_columns(c), wing_force_columns(c)), c_(c), body_(body) {}
+  WingRecorder(const std::string& dir, const FsiCase& c, const WingBody& body,
+               const cfd::io::CheckpointReader* resume)
+      : FsiRecorder(dir, 3, wing_columns(c), wing_force_columns(c), resume), c_(c), body_(body) {}
 
   void record(const CoupledStep& s, const cfd::FlowSimulation& sim) override {
     const wing::WingModel& m = body_.model();  // no aerodynamics: the flow's loads are the fluid's
@@ -61,7 +62,7 @@ class WingRecorder final : public FsiRecorder {
     // Active mode: the torque that holds the prescribed pitch, the residual of Eq. (2.7).
     const double tau_pitch = m.pitch ? J.Jy * (thdd - body_.pitch_acceleration(t, s.state, f.moment_w.y())) : 0.0;
     const double power = tau_drive * phi.rate + tau_pitch * thd;
-    if (!h_.t.empty()) work_ += 0.5 * (t - h_.t.back()) * (power + h_.power.back());
+    if (!history_.t.empty()) work_ += 0.5 * (t - history_.t.back()) * (power + history_.power.back());
     const double energy = wing::kinetic_energy(J, phi.rate, th, thd) + wing::strain_energy(m.hinge, th);
     row_ = {t, phi.value, th, phi.rate, thd, phi.accel, thdd, f.lift, f.drag, f.normal, f.moment_w.y(),
             f.moment_w.x(), tau_hinge, tau_drive};
@@ -80,9 +81,9 @@ class WingRecorder final : public FsiRecorder {
       const double fn = q.force_total();
       const double q_lift = fn * std::sin(th), q_drag = fn * std::cos(th);  // f·e_x0, f·e_zs (spec §1.7)
       row_.insert(row_.end(), {q_lift, q_drag, q.moment_total().y(), q.alpha});
-      h_.qs_lift.push_back(q_lift);
-      h_.qs_drag.push_back(q_drag);
-      h_.qs_moment.push_back(q.moment_total().y());
+      history_.qs_lift.push_back(q_lift);
+      history_.qs_drag.push_back(q_drag);
+      history_.qs_moment.push_back(q.moment_total().y());
     }
     series_.write(row_);
     row_ = {t};
@@ -93,16 +94,16 @@ class WingRecorder final : public FsiRecorder {
                                l.viscous.z(), l.moment.dot(e_h)});
     }
     forces_.write(row_);
-    h_.t.push_back(t);
-    h_.lift.push_back(f.lift);
-    h_.drag.push_back(f.drag);
-    h_.power.push_back(power);
-    h_.theta.push_back(th);
-    h_.moment.push_back(s.moment_fluid);
+    history_.t.push_back(t);
+    history_.lift.push_back(f.lift);
+    history_.drag.push_back(f.drag);
+    history_.power.push_back(power);
+    history_.theta.push_back(th);
+    history_.moment.push_back(s.moment_fluid);
   }
 
   nlohmann::json results() const override {
-    nlohmann::json j = cycle_results(h_, c_, 0.0, c_.wing->model.aero == wing::AeroModel::kQs, {"N", "W", "N*m"});
+    nlohmann::json j = cycle_results(history_, c_, 0.0, c_.wing->model.aero == wing::AeroModel::kQs, {"N", "W", "N*m"});
     // In the wing tier's units too (the dissertation reports lift in mg).
     const double to_mg = constants::mg_per_kg / constants::g;
     for (const char* k : {"mean_lift", "qs_mean_lift"})
@@ -113,15 +114,14 @@ class WingRecorder final : public FsiRecorder {
  private:
   const FsiCase& c_;
   const WingBody& body_;
-  CycleHistory h_;
-  double work_ = 0.0;
   std::vector<double> row_;
 };
 
 }  // namespace
 
-std::unique_ptr<FsiRecorder> make_wing_recorder(const std::string& dir, const FsiCase& c, const WingBody& body) {
-  return std::make_unique<WingRecorder>(dir, c, body);
+std::unique_ptr<FsiRecorder> make_wing_recorder(const std::string& dir, const FsiCase& c, const WingBody& body,
+                                                const cfd::io::CheckpointReader* resume) {
+  return std::make_unique<WingRecorder>(dir, c, body, resume);
 }
 
 }  // namespace flapsim::fsi::io
