@@ -77,7 +77,11 @@ case $mode in
     set +e
     "$flapsim" cfd "$case" "${common[@]}" --set time.end=10s --out "$tmp/cut" 2>"$tmp/stderr" &
     pid=$!
-    sleep 0.6
+    # Once it is stepping (the handler is installed with the first step), not before: poll.
+    for _ in $(seq 600); do
+      [ -f "$tmp/cut/residuals.csv" ] && [ "$(wc -l <"$tmp/cut/residuals.csv")" -ge 3 ] && break
+      sleep 0.1
+    done
     kill -INT $pid
     wait $pid
     status=$?

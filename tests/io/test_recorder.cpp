@@ -115,6 +115,33 @@ TEST_F(CsvRecorderTest, FlushPutsEveryRowOnDisk) {
   EXPECT_EQ(slurp(file), "a,b\n1,2\n3,4\n");
 }
 
+// A restarted run continues its files from a checkpoint: what was written after it is dropped,
+// the rows go on from there, and a file of other columns or cut shorter is refused.
+TEST_F(CsvRecorderTest, ResumedFileDropsWhatFollowedTheCheckpointAndContinues) {
+  const fs::path file = dir_ / "t.csv";
+  CsvRecorder::Resume at;
+  {
+    CsvRecorder csv(file.string(), {"a", "b"});
+    csv.write({1, 2});
+    csv.flush();
+    at = csv.position();
+    EXPECT_EQ(at.rows, 1);
+    EXPECT_EQ(at.bytes, static_cast<long>(std::string("a,b\n1,2\n").size()));
+    csv.write({3, 4});  // after the checkpoint: lost with the run
+  }
+  {
+    CsvRecorder csv(file.string(), {"a", "b"}, at);
+    csv.write({5, 6});
+    EXPECT_EQ(csv.rows(), 2);
+    csv.flush();
+    EXPECT_EQ(csv.position().bytes, static_cast<long>(slurp(file).size()));
+  }
+  EXPECT_EQ(slurp(file), "a,b\n1,2\n5,6\n");
+  EXPECT_THROW(CsvRecorder(file.string(), {"a", "c"}, at), IoError);  // other columns
+  EXPECT_THROW(CsvRecorder(file.string(), {"a", "b"}, {1000, 9}), IoError);  // longer than the file
+  EXPECT_EQ(slurp(file), "a,b\n1,2\n5,6\n");  // a refused resume changes nothing
+}
+
 TEST_F(CsvRecorderTest, ASlowWritersRowsReachTheDiskWithinASecond) {
   // One row per flow step (seconds apart): each is on disk without waiting for 256 more (a CFD
   // run once kept 167 steps in memory, lost had it been killed).

@@ -31,17 +31,16 @@ CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || static_cast<long>(size) < at.bytes || at.bytes < static_cast<long>(header.size()))
     throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", path, at.bytes));
+  // The header first: a file of other columns is refused untouched.
+  std::string head(header.size(), '\0');
+  std::FILE* in = std::fopen(path.c_str(), "r");
+  const bool same = in != nullptr && std::fread(head.data(), 1, head.size(), in) == head.size() && head == header;
+  if (in != nullptr) std::fclose(in);
+  if (!same) throw IoError(fmt::format("{}: its columns are not those of this run: cannot restart", path));
   std::filesystem::resize_file(path, static_cast<std::uintmax_t>(at.bytes), ec);
   if (ec) throw IoError(fmt::format("{}: cannot cut back to the checkpoint: {}", path, ec.message()));
-  file_ = std::fopen(path.c_str(), "r+");
+  file_ = std::fopen(path.c_str(), "a");
   if (file_ == nullptr) throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-  std::string head(header.size(), '\0');
-  if (std::fread(head.data(), 1, head.size(), file_) != head.size() || head != header) {
-    std::fclose(file_);
-    file_ = nullptr;
-    throw IoError(fmt::format("{}: its columns are not those of this run: cannot restart", path));
-  }
-  std::fseek(file_, 0, SEEK_END);
 }
 
 CsvRecorder::~CsvRecorder() {
