@@ -12,6 +12,12 @@ solver:
   outer_iterations: 40
   first_step_outer_iterations: 60
   tolerance: 1e-5
+  # Tuned for these small steps (docs/performance.md): 0.9/0.5 instead of 0.7/0.3 takes 13
+  # outer iterations a step instead of 20, and one AMG hierarchy per 10 pressure solves instead
+  # of 2 (the rigidly moving block's matrix barely changes): 2.1x faster, and no further from a
+  # run converged to 1e-7 (mean lift +0.55 % against +0.81 %, pitch amplitude -0.13 % against +0.51 %).
+  relaxation: {velocity: 0.9, pressure: 0.5}
+  pressure_solver: {method: bicgstab, preconditioner: amg, tolerance: 1e-3, max_iterations: 200, setup_reuse: 10}
 blocks:
   wing:
     generate:

@@ -334,6 +334,23 @@ std::vector<double> FlowSimulation::pressure_at(std::span<const Vec3> points) co
   return p;
 }
 
+// The blocks, the overset grid and the union back at a saved placement, to the last bit.
+void FlowSimulation::put_blocks(const std::vector<std::vector<Vec3>>& points, const std::vector<mesh::RigidPose>& poses,
+                                const std::vector<overset::OversetGrid::RigidPlacement>& placements) {
+  Impl& im = *impl_;
+  std::vector<Vec3> all;
+  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+    im.meshes[b].move_points(points[b]);
+    if (im.grid) {
+      if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), points[b]);
+      else im.grid->restore_rigid_placement(static_cast<int>(b), placements[b]);
+    }
+    all.insert(all.end(), points[b].begin(), points[b].end());
+  }
+  if (all != im.join.mesh.points()) im.join.mesh.move_points(std::move(all));
+  poses_ = poses;
+}
+
 FlowSimulation::Snapshot FlowSimulation::save() {
   Impl& im = *impl_;
   im.solver->restart_linear_setup();
@@ -354,17 +371,7 @@ void FlowSimulation::restore(const Snapshot& s) {
   Impl& im = *impl_;
   if (s.block_points.size() != im.meshes.size() || s.state.velocity.size() != state_.velocity.size())
     throw ConfigError(fmt::format("{}: a snapshot of another simulation", case_.file));
-  std::vector<Vec3> all;
-  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
-    im.meshes[b].move_points(s.block_points[b]);
-    if (im.grid) {
-      if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), s.block_points[b]);
-      else im.grid->restore_rigid_placement(static_cast<int>(b), s.grid_placements[b]);
-    }
-    all.insert(all.end(), s.block_points[b].begin(), s.block_points[b].end());
-  }
-  if (moving_) im.join.mesh.move_points(std::move(all));
-  poses_ = s.poses;
+  put_blocks(s.block_points, s.poses, s.grid_placements);
   im.assembly = s.assembly;
   if (!s.coupling.empty()) {
     fvm::FlowState scratch = s.state;  // set_overset fills uncovered cells; the saved fields win
@@ -413,17 +420,7 @@ void FlowSimulation::resume(const Restart& r) {
   if (r.state.velocity.size() != n_cells || r.state.pressure.size() != n_cells || r.state.flux.size() != n_faces)
     fail(fmt::format("{} cells and {} faces saved, {} and {} in the case", r.state.velocity.size(),
                      r.state.flux.size(), n_cells, n_faces));
-  std::vector<Vec3> all;
-  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
-    im.meshes[b].move_points(r.block_points[b]);
-    if (im.grid) {
-      if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), r.block_points[b]);
-      else im.grid->restore_rigid_placement(static_cast<int>(b), r.grid_placements[b]);
-    }
-    all.insert(all.end(), r.block_points[b].begin(), r.block_points[b].end());
-  }
-  if (all != m.points()) im.join.mesh.move_points(std::move(all));
-  poses_ = r.poses;
+  put_blocks(r.block_points, r.poses, r.grid_placements);
   state_ = r.state;
   if (im.grid) {
     // The assembly is a function of the placement: assembled afresh it is the one the run had.

@@ -135,6 +135,8 @@ class FlowSimulation {
   std::unique_ptr<Impl> impl_;
 
   void place_blocks(double t, std::span<const BlockPose> poses);
+  void put_blocks(const std::vector<std::vector<mesh::Vec3>>& points, const std::vector<mesh::RigidPose>& poses,
+                  const std::vector<overset::OversetGrid::RigidPlacement>& placements);
   void assemble(const std::vector<mesh::RigidPose>& old_poses, double dt);
   void update_immersed(const std::vector<mesh::RigidPose>& old_poses, double dt);
 };
