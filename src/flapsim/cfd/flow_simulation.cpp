@@ -351,47 +351,13 @@ void FlowSimulation::put_blocks(const std::vector<std::vector<Vec3>>& points, co
   poses_ = poses;
 }
 
-FlowSimulation::Snapshot FlowSimulation::save() {
-  Impl& im = *impl_;
-  im.solver->restart_linear_setup();
-  Snapshot s;
-  s.state = state_;
-  s.memory = im.solver->memory();
-  for (const auto& bm : im.meshes) s.block_points.push_back(bm.points());
-  s.poses = poses_;
-  s.assembly = im.assembly;
-  s.coupling = im.solver->overset();
-  s.immersed_velocity = im.solver->immersed_velocity();
-  if (im.grid)
-    for (int b = 0; b < n_blocks(); ++b) s.grid_placements.push_back(im.grid->rigid_placement(b));
-  return s;
-}
-
-void FlowSimulation::restore(const Snapshot& s) {
-  Impl& im = *impl_;
-  if (s.block_points.size() != im.meshes.size() || s.state.velocity.size() != state_.velocity.size())
-    throw ConfigError(fmt::format("{}: a snapshot of another simulation", case_.file));
-  put_blocks(s.block_points, s.poses, s.grid_placements);
-  im.assembly = s.assembly;
-  if (!s.coupling.empty()) {
-    fvm::FlowState scratch = s.state;  // set_overset fills uncovered cells; the saved fields win
-    im.solver->set_overset(s.coupling, scratch);
-  }
-  im.solver->restore(s.memory);
-  if (!s.coupling.empty()) {
-    update_immersed(s.poses, 0.0);  // the owners; the velocities are the saved ones
-    im.solver->set_immersed_velocity(s.immersed_velocity);
-  }
-  state_ = s.state;
-}
-
-FlowSimulation::Restart FlowSimulation::restart_data() {
+FlowSimulation::Restart FlowSimulation::capture(bool with_geometry) {
   Impl& im = *impl_;
   im.solver->restart_linear_setup();
   Restart r;
   r.state = state_;
   r.memory = im.solver->memory();
-  r.memory.geometry = fvm::FvGeometry{};  // rebuilt from the placement on resume
+  if (!with_geometry) r.memory.geometry = fvm::FvGeometry{};  // rebuilt from the placement on resume
   for (const auto& bm : im.meshes) r.block_points.push_back(bm.points());
   r.poses = poses_;
   r.immersed_velocity = im.solver->immersed_velocity();
@@ -399,6 +365,31 @@ FlowSimulation::Restart FlowSimulation::restart_data() {
     for (int b = 0; b < n_blocks(); ++b) r.grid_placements.push_back(im.grid->rigid_placement(b));
   return r;
 }
+
+FlowSimulation::Snapshot FlowSimulation::save() {
+  return Snapshot{capture(true), impl_->assembly, impl_->solver->overset()};
+}
+
+void FlowSimulation::restore(const Snapshot& snap) {
+  Impl& im = *impl_;
+  const Restart& s = snap.saved;
+  if (s.block_points.size() != im.meshes.size() || s.state.velocity.size() != state_.velocity.size())
+    throw ConfigError(fmt::format("{}: a snapshot of another simulation", case_.file));
+  put_blocks(s.block_points, s.poses, s.grid_placements);
+  im.assembly = snap.assembly;
+  if (!snap.coupling.empty()) {
+    fvm::FlowState scratch = s.state;  // set_overset fills uncovered cells; the saved fields win
+    im.solver->set_overset(snap.coupling, scratch);
+  }
+  im.solver->restore(s.memory);
+  if (!snap.coupling.empty()) {
+    update_immersed(s.poses, 0.0);  // the owners; the velocities are the saved ones
+    im.solver->set_immersed_velocity(s.immersed_velocity);
+  }
+  state_ = s.state;
+}
+
+FlowSimulation::Restart FlowSimulation::restart_data() { return capture(false); }
 
 void FlowSimulation::resume(const Restart& r) {
   Impl& im = *impl_;

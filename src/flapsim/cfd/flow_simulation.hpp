@@ -137,19 +137,10 @@ class FlowSimulation {
   void place_blocks(double t, std::span<const BlockPose> poses);
   void put_blocks(const std::vector<std::vector<mesh::Vec3>>& points, const std::vector<mesh::RigidPose>& poses,
                   const std::vector<overset::OversetGrid::RigidPlacement>& placements);
+  /// The state as Restart holds it, the solver's geometry included (save) or not (restart files).
+  Restart capture(bool with_geometry);
   void assemble(const std::vector<mesh::RigidPose>& old_poses, double dt);
   void update_immersed(const std::vector<mesh::RigidPose>& old_poses, double dt);
-};
-
-struct FlowSimulation::Snapshot {
-  fvm::FlowState state;
-  fvm::FlowSolver::Memory memory;
-  std::vector<std::vector<mesh::Vec3>> block_points;
-  std::vector<mesh::RigidPose> poses;
-  overset::Assembly assembly;
-  fvm::OversetCoupling coupling;
-  std::vector<mesh::Vec3> immersed_velocity;
-  std::vector<overset::OversetGrid::RigidPlacement> grid_placements;
 };
 
 struct FlowSimulation::Restart {
@@ -162,6 +153,14 @@ struct FlowSimulation::Restart {
   /// The overset grid's rigidly placed geometry per block (empty without overset, and for a
   /// deformed block): its round-off depends on the placements before.
   std::vector<overset::OversetGrid::RigidPlacement> grid_placements;
+};
+
+/// A restart's data with what restore() would otherwise rebuild: the solver's geometry (in
+/// `saved.memory`), the overset assembly and coupling.
+struct FlowSimulation::Snapshot {
+  Restart saved;
+  overset::Assembly assembly;
+  fvm::OversetCoupling coupling;
 };
 
 }  // namespace flapsim::cfd
