@@ -56,6 +56,16 @@ void write_checkpoint(const fs::path& file, const FsiCase& c, long step, cfd::Fl
   out.commit();
 }
 
+// "step 10/30  t = ... s  cycle 0.08  pitch ... deg  sub-it 1  outer 12  continuity ...  left 3 s"
+// (no cycle where `cycle` < 0: no flapping frequency).
+std::string progress_line(long step, long n_steps, const CoupledStep& s, double cycle, double left) {
+  return fmt::format("step {:6d}/{}  t = {:.6g} s{}  pitch {:8.3f} deg  sub-it {:2d}  outer {:3d}  "
+                     "continuity {:.2e}  left {:.0f} s",
+                     step, n_steps, s.time, cycle >= 0.0 ? fmt::format("  cycle {:.2f}", cycle) : std::string(),
+                     s.state.theta * 180.0 / M_PI, s.subiterations, s.flow.flow.outer_iterations,
+                     s.flow.flow.continuity_residual, left);
+}
+
 // The run's side of a restart: the flow and the structure back at the checkpoint, the field
 // series re-entered; returns the step it was written at.
 long resume(const cfd::io::CheckpointReader& in, const FsiCase& c, cfd::FlowSimulation& sim, PitchCoupling& coupling,
@@ -198,14 +208,9 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
       if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) fields.write(step, s.time);
       if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) save(step);
       if (progress) {
-        const double elapsed = seconds_since(wall_start);
-        const double left = elapsed / static_cast<double>(step - start_step) * static_cast<double>(n_steps - step);
-        progress(fmt::format("step {:6d}/{}  t = {:.6g} s{}  pitch {:8.3f} deg  sub-it {:2d}  outer {:3d}  "
-                             "continuity {:.2e}  left {:.0f} s",
-                             step, n_steps, s.time,
-                             period > 0.0 ? fmt::format("  cycle {:.2f}", (s.time - t0) / period) : std::string(),
-                             s.state.theta * 180.0 / M_PI, s.subiterations, s.flow.flow.outer_iterations,
-                             s.flow.flow.continuity_residual, left));
+        const double left = seconds_since(wall_start) / static_cast<double>(step - start_step) *
+                            static_cast<double>(n_steps - step);
+        progress(progress_line(step, n_steps, s, period > 0.0 ? (s.time - t0) / period : -1.0, left));
       }
       if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
         if (c.checkpoint_every == 0 || step % c.checkpoint_every != 0) save(step);
