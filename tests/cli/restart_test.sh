@@ -7,11 +7,39 @@
 #                                              the uninterrupted run, and lost at most one checkpoint interval
 #   restart_test.sh sigint  FLAPSIM CASE TMP: SIGINT stops it with status 130, an "interrupted" summary
 #                                              and a restart file at the step it reached; the restart equals
+#                                              the uninterrupted run to the linear solvers' tolerance
 #   restart_test.sh fsi FLAPSIM CASE TMP KEY CUT END [--set ...]: a coupled run (flapsim fsi) ended at
 #                                              KEY=CUT and restarted to KEY=END equals the run to END
 #                                              (timeseries.csv and forces.csv, bit for bit)
+#   restart_test.sh fsi-sigint FLAPSIM CASE TMP [--set ...]: a coupled run stopped by SIGINT (status 130,
+#                                              "interrupted") and restarted equals the uninterrupted run
 set -euo pipefail
 mode=$1 flapsim=$2 case=$3 tmp=$4
+here=$(cd "$(dirname "$0")" && pwd)
+if [ "$mode" = fsi-sigint ]; then
+  shift 4
+  "$flapsim" fsi "$case" "$@" -q --out "$tmp/whole"
+  set +e
+  "$flapsim" fsi "$case" "$@" -q --out "$tmp/cut" 2>"$tmp/stderr" &
+  pid=$!
+  for _ in $(seq 600); do
+    [ -f "$tmp/cut/residuals.csv" ] && [ "$(wc -l <"$tmp/cut/residuals.csv")" -ge 3 ] && break
+    sleep 0.1
+  done
+  kill -INT $pid
+  wait $pid
+  status=$?
+  set -e
+  [ $status -eq 130 ] || { echo "restart_test: exit status $status after SIGINT: $(cat "$tmp/stderr")" >&2; exit 1; }
+  grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || { echo "restart_test: summary not interrupted" >&2; exit 1; }
+  "$flapsim" fsi "$case" "$@" -q --restart "$tmp/cut"
+  # A SIGINT checkpoint falls between the cadence's, where the linear solvers' reused AMG
+  # hierarchy of the run that went on cannot be restored: equal to their tolerance (4e-9 seen).
+  for f in timeseries.csv forces.csv; do
+    "$here/compare_csv.py" "$tmp/whole/$f" "$tmp/cut/$f" 1e-6
+  done
+  exit 0
+fi
 if [ "$mode" = fsi ]; then
   key=$5 cut=$6 end=$7
   shift 7
@@ -90,7 +118,8 @@ case $mode in
     grep -q "stopped by SIGINT after step .*continue with --restart" "$tmp/stderr" || fail "message: $(cat "$tmp/stderr")"
     grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || fail "summary.json is not 'interrupted'"
     run --set time.end=10s --restart "$tmp/cut"
-    cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
+    # Between the cadence's checkpoints: equal to the linear solvers' tolerance (see fsi-sigint).
+    "$here/compare_csv.py" "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" 1e-6
     ;;
   *) fail "unknown mode $mode" ;;
 esac
