@@ -45,15 +45,10 @@ int exec_cfd_tier(char** argv) {
   return 1;
 }
 
-/// The CFD tier's subcommands as entries of `flapsim --help` that hand everything to flapsim-cfd.
-void register_cfd_tier_entries(CLI::App& app, char** argv) {
-  for (const auto& c : kCfdTierCommands) {
-    auto* cmd = app.add_subcommand(std::string(c.name), std::string(c.description));
-    // Everything after the name (also --help) is flapsim-cfd's to parse.
-    cmd->prefix_command();
-    cmd->set_help_flag();
-    cmd->callback([argv] { throw CLI::RuntimeError(exec_cfd_tier(argv)); });
-  }
+/// The CFD tier's subcommands as entries of `flapsim --help` and of the known-subcommand list
+/// (run_app hands them to flapsim-cfd before parsing, so they need no options or callback).
+void register_cfd_tier_entries(CLI::App& app) {
+  for (const auto& c : kCfdTierCommands) app.add_subcommand(std::string(c.name), std::string(c.description));
 }
 
 }  // namespace
@@ -76,7 +71,7 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&)) 
   register_sweep(app);
   register_plot(app);
   if (register_linked_cfd_tier != nullptr) register_linked_cfd_tier(app);
-  else register_cfd_tier_entries(app, argv);
+  else register_cfd_tier_entries(app);
   register_optimize(app);
   // --quiet lowers the log level before any callback runs.
   app.parse_complete_callback([&app] {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Restart files of `flapsim cfd` end to end (tests/cli/CMakeLists.txt, cli.cfd_restart_*), on the
-# moving overset cylinder, coarse (40 steps of 0.25 s, about a second):
+# Restart files end to end (tests/cli/CMakeLists.txt, cli.cfd_restart_*, cli.fsi_*restart*). The
+# cfd modes run the moving overset cylinder, coarse (40 steps of 0.25 s, about a second):
 #   restart_test.sh equal   FLAPSIM CASE TMP: a run stopped at step 20 and restarted equals the
 #                                              uninterrupted run (forces.csv and the last fields, bit for bit)
 #   restart_test.sh sigkill FLAPSIM CASE TMP: killed with SIGKILL at a random moment, restarted, it equals
@@ -16,12 +16,17 @@
 set -euo pipefail
 mode=$1 flapsim=$2 case=$3 tmp=$4
 here=$(cd "$(dirname "$0")" && pwd)
-if [ "$mode" = fsi-sigint ]; then
-  shift 4
-  "$flapsim" fsi "$case" "$@" -q --out "$tmp/whole"
+fail() { echo "restart_test: $*" >&2; exit 1; }
+
+# interrupt_when_stepping SUBCOMMAND ARGS...: runs `flapsim SUBCOMMAND CASE ARGS... --out TMP/cut`
+# in the background, sends SIGINT once it is stepping (the handler is installed with the first
+# step, so not before: poll), and checks the exit status 130 and the "interrupted" summary.
+interrupt_when_stepping() {
+  local status
   set +e
-  "$flapsim" fsi "$case" "$@" -q --out "$tmp/cut" 2>"$tmp/stderr" &
-  pid=$!
+  # A simple command, so that $! is flapsim's own pid (a function would run in a subshell).
+  "$flapsim" "$1" "$case" "${@:2}" --out "$tmp/cut" 2>"$tmp/stderr" &
+  local pid=$!
   for _ in $(seq 600); do
     [ -f "$tmp/cut/residuals.csv" ] && [ "$(wc -l <"$tmp/cut/residuals.csv")" -ge 3 ] && break
     sleep 0.1
@@ -30,34 +35,43 @@ if [ "$mode" = fsi-sigint ]; then
   wait $pid
   status=$?
   set -e
-  [ $status -eq 130 ] || { echo "restart_test: exit status $status after SIGINT: $(cat "$tmp/stderr")" >&2; exit 1; }
-  grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || { echo "restart_test: summary not interrupted" >&2; exit 1; }
-  "$flapsim" fsi "$case" "$@" -q --restart "$tmp/cut"
-  # A SIGINT checkpoint falls between the cadence's, where the linear solvers' reused AMG
-  # hierarchy of the run that went on cannot be restored: equal to their tolerance (4e-9 seen).
-  for f in timeseries.csv forces.csv; do
-    "$here/compare_csv.py" "$tmp/whole/$f" "$tmp/cut/$f" 1e-6
-  done
-  exit 0
-fi
-if [ "$mode" = fsi ]; then
-  key=$5 cut=$6 end=$7
-  shift 7
-  "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --out "$tmp/whole"
-  "$flapsim" fsi "$case" "$@" -q --set "$key=$cut" --out "$tmp/cut"
-  "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --restart "$tmp/cut"
-  for f in timeseries.csv forces.csv; do
-    cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || { echo "restart_test: $f differs from the uninterrupted run's" >&2; exit 1; }
-  done
-  grep -q '"restarted_at_step"' "$tmp/cut/summary.json" || { echo "restart_test: no restarted_at_step" >&2; exit 1; }
-  exit 0
-fi
+  [ $status -eq 130 ] || fail "exit status $status after SIGINT (expected 130): $(cat "$tmp/stderr")"
+  grep -q "stopped by SIGINT after step .*continue with --restart" "$tmp/stderr" || fail "message: $(cat "$tmp/stderr")"
+  grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || fail "summary.json is not 'interrupted'"
+}
+
+case $mode in
+  fsi-sigint)
+    shift 4
+    "$flapsim" fsi "$case" "$@" -q --out "$tmp/whole"
+    interrupt_when_stepping fsi "$@" -q
+    "$flapsim" fsi "$case" "$@" -q --restart "$tmp/cut"
+    # A SIGINT checkpoint falls between the cadence's, where the linear solvers' reused AMG
+    # hierarchy of the run that went on cannot be restored: equal to their tolerance (4e-9 seen).
+    for f in timeseries.csv forces.csv; do
+      "$here/compare_csv.py" "$tmp/whole/$f" "$tmp/cut/$f" 1e-6
+    done
+    exit 0
+    ;;
+  fsi)
+    key=$5 cut=$6 end=$7
+    shift 7
+    "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --out "$tmp/whole"
+    "$flapsim" fsi "$case" "$@" -q --set "$key=$cut" --out "$tmp/cut"
+    "$flapsim" fsi "$case" "$@" -q --set "$key=$end" --restart "$tmp/cut"
+    for f in timeseries.csv forces.csv; do
+      cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || fail "$f differs from the uninterrupted run's"
+    done
+    grep -q '"restarted_at_step"' "$tmp/cut/summary.json" || fail "no restarted_at_step"
+    exit 0
+    ;;
+esac
+
 every=4
 common=(--set "blocks.background.generate.cells=[48, 24]" --set blocks.cylinder.generate.n_around=32
         --set blocks.cylinder.generate.n_radial=8 --set blocks.cylinder.generate.growth=1.2
         --set time.step=0.25s --set checkpoint.every=$every --quiet)
 run() { "$flapsim" cfd "$case" "${common[@]}" "$@"; }
-fail() { echo "restart_test: $*" >&2; exit 1; }
 same() {  # the restarted run's files against the uninterrupted one's
   cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
   cmp -s "$tmp/whole/fields/cylinder_000040.vtu" "$tmp/cut/fields/cylinder_000040.vtu" ||
@@ -78,7 +92,6 @@ case $mode in
     ;;
   sigkill)
     common=("${common[@]/checkpoint.every=$every/checkpoint.every=1}")
-    # A simple command, so that $! is flapsim's own pid (a function would run in a subshell).
     "$flapsim" cfd "$case" "${common[@]}" --set time.end=10s --out "$tmp/cut" &
     pid=$!
     sleep "$(( RANDOM % 2 )).$(( RANDOM % 10 ))"  # 0-1.9 s into a run of about 1.2 s (or past it)
@@ -102,21 +115,7 @@ case $mode in
     echo "killed after $done_steps steps, restarted at step $at"
     ;;
   sigint)
-    set +e
-    "$flapsim" cfd "$case" "${common[@]}" --set time.end=10s --out "$tmp/cut" 2>"$tmp/stderr" &
-    pid=$!
-    # Once it is stepping (the handler is installed with the first step), not before: poll.
-    for _ in $(seq 600); do
-      [ -f "$tmp/cut/residuals.csv" ] && [ "$(wc -l <"$tmp/cut/residuals.csv")" -ge 3 ] && break
-      sleep 0.1
-    done
-    kill -INT $pid
-    wait $pid
-    status=$?
-    set -e
-    [ $status -eq 130 ] || fail "exit status $status after SIGINT (expected 130): $(cat "$tmp/stderr")"
-    grep -q "stopped by SIGINT after step .*continue with --restart" "$tmp/stderr" || fail "message: $(cat "$tmp/stderr")"
-    grep -q '"status": "interrupted"' "$tmp/cut/summary.json" || fail "summary.json is not 'interrupted'"
+    interrupt_when_stepping cfd "${common[@]}" --set time.end=10s
     run --set time.end=10s --restart "$tmp/cut"
     # Between the cadence's checkpoints: equal to the linear solvers' tolerance (see fsi-sigint).
     "$here/compare_csv.py" "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" 1e-6

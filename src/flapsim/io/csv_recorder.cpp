@@ -24,21 +24,24 @@ CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>
   flush();
 }
 
-CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>& columns, Resume at)
-    : path_(path), columns_(columns), rows_(at.rows), bytes_(at.bytes), last_flush_(std::chrono::steady_clock::now()) {
-  const std::string header = fmt::format("{}\n", fmt::join(columns, ","));
+void cut_back_to_checkpoint(const std::string& path, long bytes, const std::string& header) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  if (ec || static_cast<long>(size) < at.bytes || at.bytes < static_cast<long>(header.size()))
-    throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", path, at.bytes));
+  if (ec || static_cast<long>(size) < bytes || bytes < static_cast<long>(header.size()))
+    throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", path, bytes));
   // The header first: a file of other columns is refused untouched.
   std::string head(header.size(), '\0');
   std::FILE* in = std::fopen(path.c_str(), "r");
   const bool same = in != nullptr && std::fread(head.data(), 1, head.size(), in) == head.size() && head == header;
   if (in != nullptr) std::fclose(in);
   if (!same) throw IoError(fmt::format("{}: its columns are not those of this run: cannot restart", path));
-  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(at.bytes), ec);
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
   if (ec) throw IoError(fmt::format("{}: cannot cut back to the checkpoint: {}", path, ec.message()));
+}
+
+CsvRecorder::CsvRecorder(const std::string& path, const std::vector<std::string>& columns, Resume at)
+    : path_(path), columns_(columns), rows_(at.rows), bytes_(at.bytes), last_flush_(std::chrono::steady_clock::now()) {
+  cut_back_to_checkpoint(path, at.bytes, fmt::format("{}\n", fmt::join(columns, ",")));
   file_ = std::fopen(path.c_str(), "a");
   if (file_ == nullptr) throw IoError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
 }

@@ -11,6 +11,11 @@
 
 namespace flapsim::io {
 
+/// Cuts a run's text file back to its length at a checkpoint (`bytes`), so that a restarted run
+/// continues it. IoError, the file untouched, if it is shorter or does not start with `header`
+/// (another run's file).
+void cut_back_to_checkpoint(const std::string& path, long bytes, const std::string& header);
+
 class CsvRecorder {
  public:
   /// Opens (truncates) `path` and writes the header. Throws IoError if it cannot.

@@ -1,5 +1,7 @@
 #include "flapsim/io/interrupt.hpp"
 
+#include <fmt/format.h>
+
 #include <csignal>
 
 namespace flapsim::io {
@@ -34,5 +36,14 @@ InterruptGuard::~InterruptGuard() {
 int interrupt_signal() { return requested; }
 
 void clear_interrupt() { requested = 0; }
+
+std::string signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : fmt::format("signal {}", sig);
+}
+
+std::string stopped_message(int sig, long step, double t, const std::string& checkpoint, const std::string& dir) {
+  return fmt::format("stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",
+                     signal_name(sig), step, t, checkpoint, dir);
+}
 
 }  // namespace flapsim::io

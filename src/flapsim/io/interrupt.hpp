@@ -5,6 +5,8 @@
 /// While an InterruptGuard lives the signals only set a flag that the run loops poll; a second
 /// signal of the same kind then ends the process as usual.
 
+#include <string>
+
 namespace flapsim::io {
 
 /// Installs the handlers for its lifetime (the previous ones come back on destruction).
@@ -21,5 +23,12 @@ int interrupt_signal();
 
 /// Forgets a request (tests).
 void clear_interrupt();
+
+/// "SIGINT", "SIGTERM" (or "signal N").
+std::string signal_name(int sig);
+
+/// The message of a run stopped by `sig` after `step` at time `t` [s], its restart file in
+/// `checkpoint`, to be continued with `--restart dir`.
+std::string stopped_message(int sig, long step, double t, const std::string& checkpoint, const std::string& dir);
 
 }  // namespace flapsim::io

@@ -1,5 +1,7 @@
 #include "flapsim/cfd/io/flow_checkpoint.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "flapsim/core/error.hpp"
@@ -20,6 +22,14 @@ std::vector<Vec3> vectors(const CheckpointReader& in, const std::string& name) {
   if (d.size() % 3 != 0) throw IoError(fmt::format("{}: '{}' is not a list of 3-vectors", in.path().string(), name));
   std::vector<Vec3> v(d.size() / 3);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+  return v;
+}
+
+// translation, rotation (column-major), pivot
+std::vector<double> pose_values(const mesh::RigidPose& p) {
+  std::vector<double> v(p.translation.data(), p.translation.data() + 3);
+  v.insert(v.end(), p.rotation.data(), p.rotation.data() + 9);
+  v.insert(v.end(), p.pivot.data(), p.pivot.data() + 3);
   return v;
 }
 
@@ -65,11 +75,7 @@ void write_restart(CheckpointWriter& out, const std::string& g, const FlowSimula
   out.put(g + "/blocks", std::span<const std::int64_t>(&n_blocks, 1));
   for (std::size_t b = 0; b < r.block_points.size(); ++b) {
     out.put(fmt::format("{}/block{}/points", g, b), flat(r.block_points[b]));
-    const mesh::RigidPose& p = r.poses[b];
-    std::vector<double> pose(p.translation.data(), p.translation.data() + 3);
-    pose.insert(pose.end(), p.rotation.data(), p.rotation.data() + 9);
-    pose.insert(pose.end(), p.pivot.data(), p.pivot.data() + 3);
-    out.put(fmt::format("{}/block{}/pose", g, b), pose);
+    out.put(fmt::format("{}/block{}/pose", g, b), pose_values(r.poses[b]));
   }
   out.put(g + "/immersed_velocity", flat(r.immersed_velocity));
   const std::int64_t n_grid = static_cast<std::int64_t>(r.grid_placements.size());
@@ -77,10 +83,7 @@ void write_restart(CheckpointWriter& out, const std::string& g, const FlowSimula
   for (std::size_t b = 0; b < r.grid_placements.size(); ++b) {
     const auto& p = r.grid_placements[b];
     const std::string k = fmt::format("{}/overset{}/", g, b);
-    std::vector<double> pose(p.pose.translation.data(), p.pose.translation.data() + 3);
-    pose.insert(pose.end(), p.pose.rotation.data(), p.pose.rotation.data() + 9);
-    pose.insert(pose.end(), p.pose.pivot.data(), p.pose.pivot.data() + 3);
-    out.put(k + "pose", pose);
+    out.put(k + "pose", pose_values(p.pose));
     out.put(k + "face_centroids", flat(p.face_centroids));
     out.put(k + "face_area_vectors", flat(p.face_area_vectors));
     out.put(k + "cell_centroids", flat(p.cell_centroids));
@@ -139,6 +142,32 @@ FlowSimulation::Restart read_restart(const CheckpointReader& in, const std::stri
     r.grid_placements.push_back(std::move(p));
   }
   return r;
+}
+
+void write_run_identity(CheckpointWriter& out, const std::string& case_name, double time_step,
+                        const FlowFieldWriter& fields) {
+  out.put_text("run/case_name", case_name);
+  out.put("run/time_step", time_step);
+  std::vector<double> index, value;
+  for (const auto& [i, v] : fields.series()) index.push_back(static_cast<double>(i)), value.push_back(v);
+  out.put("run/field_index", index);
+  out.put("run/field_value", value);
+}
+
+void resume_run_identity(const CheckpointReader& in, const std::string& case_name, double time_step,
+                         FlowFieldWriter& fields) {
+  const std::string name = in.text("run/case_name");
+  if (name != case_name)
+    throw ConfigError(fmt::format("{}: the checkpoint is of case '{}', not '{}'", in.path().string(), name, case_name));
+  if (const double dt = in.number("run/time_step"); dt != time_step)
+    throw ConfigError(fmt::format("{}: the checkpoint's time step is {} s, the case's {} s: a restart keeps the step",
+                                  in.path().string(), dt, time_step));
+  const auto index = in.doubles("run/field_index"), value = in.doubles("run/field_value");
+  if (index.size() != value.size())
+    throw IoError(fmt::format("{}: the field series is malformed", in.path().string()));
+  std::vector<std::pair<long, double>> series;
+  for (std::size_t i = 0; i < index.size(); ++i) series.emplace_back(std::lround(index[i]), value[i]);
+  fields.resume(series);
 }
 
 }  // namespace flapsim::cfd::io

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -16,6 +15,7 @@
 #include "flapsim/cfd/io/flow_fields.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/stopwatch.hpp"
+#include "flapsim/io/csv_recorder.hpp"
 #include "flapsim/io/interrupt.hpp"
 
 namespace flapsim::cfd::io {
@@ -36,12 +36,7 @@ std::ofstream open_csv(const fs::path& p, const std::string& header, long resume
     out.open(p);
     out << header;
   } else {
-    std::error_code ec;
-    if (!fs::exists(p) || static_cast<long>(fs::file_size(p, ec)) < resume_bytes)
-      throw IoError(fmt::format("{}: shorter than at the checkpoint ({} bytes): cannot restart", p.string(),
-                                resume_bytes));
-    fs::resize_file(p, static_cast<std::uintmax_t>(resume_bytes), ec);
-    if (ec) throw IoError(fmt::format("{}: cannot cut back to the checkpoint: {}", p.string(), ec.message()));
+    flapsim::io::cut_back_to_checkpoint(p.string(), resume_bytes, header);
     out.open(p, std::ios::app);
   }
   if (!out) throw IoError(fmt::format("{}: cannot write", p.string()));
@@ -71,7 +66,7 @@ class FlowRun {
   void output(long index) { fields_.write(index, sim_.steady() ? static_cast<double>(index) : sim_.state().time); }
   nlohmann::json finish(const std::string& status, const fvm::IterationReport& r);
   void write_checkpoint(long step);
-  long resume();  ///< the step the checkpoint was written at
+  long resume(const CheckpointReader& in);  ///< the step the checkpoint was written at
 
   FlowCase& c_;
   fs::path dir_;
@@ -120,16 +115,17 @@ FlowRun::FlowRun(FlowCase& c, const fs::path& dir, bool restart)
   if (!sim_.immersed_blocks().empty()) summary_["immersed_faces"] = solver.immersed_faces().size();
   for (const auto& p : c.probes) probe_points_.push_back(p.position);
   max_chained_donors_ = sim_.chained_donors();
-  long residual_bytes = -1, force_bytes = -1;
-  if (restart) {
-    if (sim_.steady()) throw ConfigError(fmt::format("{}: a steady run cannot be restarted", c.file));
-    const CheckpointReader in(dir_ / kCheckpoint);
-    residual_bytes = static_cast<long>(in.number("run/residuals_bytes"));
-    force_bytes = static_cast<long>(in.number("run/forces_bytes"));
+  if (!restart) {
+    residuals_ = open_csv(dir_ / "residuals.csv", residual_header(sim_.steady()), -1);
+    forces_ = open_csv(dir_ / "forces.csv", force_header(), -1);
+    return;
   }
-  residuals_ = open_csv(dir_ / "residuals.csv", residual_header(sim_.steady()), residual_bytes);
-  forces_ = open_csv(dir_ / "forces.csv", force_header(), force_bytes);
-  if (restart) start_step_ = resume();
+  if (sim_.steady()) throw ConfigError(fmt::format("{}: a steady run cannot be restarted", c.file));
+  const CheckpointReader in(dir_ / kCheckpoint);
+  resume_run_identity(in, c_.name, c_.time_step, fields_);  // before any file is cut back
+  residuals_ = open_csv(dir_ / "residuals.csv", residual_header(false), std::lround(in.number("run/residuals_bytes")));
+  forces_ = open_csv(dir_ / "forces.csv", force_header(), std::lround(in.number("run/forces_bytes")));
+  start_step_ = resume(in);
 }
 
 std::string FlowRun::force_header() const {
@@ -244,8 +240,7 @@ void FlowRun::write_checkpoint(long step) {
   forces_.flush();
   CheckpointWriter out(dir_ / kCheckpoint);
   write_restart(out, "flow", sim_.restart_data());
-  out.put_text("run/case_name", c_.name);
-  out.put("run/time_step", c_.time_step);
+  write_run_identity(out, c_.name, c_.time_step, fields_);
   const std::int64_t counters[4] = {step, linear_misses_, steps_not_converged_, max_chained_donors_};
   out.put("run/counters", std::span<const std::int64_t>(counters, 4));
   out.put("run/residuals_bytes", static_cast<double>(residuals_.tellp()));
@@ -256,27 +251,14 @@ void FlowRun::write_checkpoint(long step) {
   out.put("run/lift", lift_);
   out.put_text("run/last_forces", last_forces_.dump());
   out.put_text("run/probes", summary_.contains("probes") ? summary_["probes"].dump() : "null");
-  std::vector<double> field_index, field_value;
-  for (const auto& [i, v] : fields_.series()) field_index.push_back(static_cast<double>(i)), field_value.push_back(v);
-  out.put("run/field_index", field_index);
-  out.put("run/field_value", field_value);
   out.commit();
 }
 
-long FlowRun::resume() {
-  const CheckpointReader in(dir_ / kCheckpoint);
-  const std::string name = in.text("run/case_name");
-  if (name != c_.name)
-    throw ConfigError(fmt::format("{}: the checkpoint is of case '{}', not '{}'", in.path().string(), name, c_.name));
-  const double dt = in.number("run/time_step");
-  if (dt != c_.time_step)
-    throw ConfigError(fmt::format("{}: the checkpoint's time step is {} s, the case's {} s: a restart keeps the step",
-                                  in.path().string(), dt, c_.time_step));
+long FlowRun::resume(const CheckpointReader& in) {
   sim_.resume(read_restart(in, "flow"));
   const auto counters = in.integers("run/counters");
   const auto seconds = in.doubles("run/seconds");
-  const auto index = in.doubles("run/field_index"), value = in.doubles("run/field_value");
-  if (counters.size() != 4 || seconds.size() != 3 || index.size() != value.size())
+  if (counters.size() != 4 || seconds.size() != 3)
     throw IoError(fmt::format("{}: the run's tallies are malformed", in.path().string()));
   linear_misses_ = counters[1];
   steps_not_converged_ = counters[2];
@@ -288,9 +270,6 @@ long FlowRun::resume() {
   lift_ = in.doubles("run/lift");
   last_forces_ = nlohmann::json::parse(in.text("run/last_forces"));
   if (const auto probes = nlohmann::json::parse(in.text("run/probes")); !probes.is_null()) summary_["probes"] = probes;
-  std::vector<std::pair<long, double>> series;
-  for (std::size_t i = 0; i < index.size(); ++i) series.emplace_back(std::lround(index[i]), value[i]);
-  fields_.resume(series);
   return counters[0];
 }
 
@@ -365,9 +344,8 @@ nlohmann::json FlowRun::run_unsteady(const FlowProgress& progress) {
         if (c_.checkpoint_every == 0 || step % c_.checkpoint_every != 0) write_checkpoint(step);
         if (!(c_.output_every > 0 && step % c_.output_every == 0)) output(step);
         finish("interrupted", report);
-        throw InterruptedError(fmt::format(
-            "stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",
-            sig == SIGINT ? "SIGINT" : "SIGTERM", step, state.time, (dir_ / kCheckpoint).string(), dir_.string()));
+        throw InterruptedError(
+            flapsim::io::stopped_message(sig, step, state.time, (dir_ / kCheckpoint).string(), dir_.string()));
       }
     }
   } catch (const InterruptedError&) {

@@ -7,14 +7,12 @@
 
 #include <fmt/format.h>
 
-#include <csignal>
-
 #include "flapsim/cfd/io/flow_checkpoint.hpp"
 #include "flapsim/cfd/io/flow_fields.hpp"
 #include "flapsim/core/error.hpp"
-#include "flapsim/io/interrupt.hpp"
 #include "flapsim/core/stopwatch.hpp"
 #include "flapsim/fsi/io/fsi_recorder.hpp"
+#include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/run_directory.hpp"
 
 namespace flapsim::fsi::io {
@@ -43,16 +41,11 @@ void write_checkpoint(const fs::path& file, const FsiCase& c, long step, cfd::Fl
   out.put("structure/history_t", r.history_t);
   out.put("structure/history_moment", r.history_moment);
   recorder.save(out);
-  out.put_text("run/case_name", c.name);
-  out.put("run/time_step", c.time_step);
+  cfd::io::write_run_identity(out, c.name, c.time_step, fields);
   const std::int64_t counters[3] = {step, t.subiterations_total, t.steps_not_converged};
   out.put("run/counters", std::span<const std::int64_t>(counters, 3));
   const double seconds[3] = {t.flow_total, t.coupling_total, t.wall};
   out.put("run/seconds", std::span<const double>(seconds, 3));
-  std::vector<double> index, value;
-  for (const auto& [i, v] : fields.series()) index.push_back(static_cast<double>(i)), value.push_back(v);
-  out.put("run/field_index", index);
-  out.put("run/field_value", value);
   out.commit();
 }
 
@@ -66,22 +59,14 @@ std::string progress_line(long step, long n_steps, const CoupledStep& s, double 
                      s.flow.flow.continuity_residual, left);
 }
 
-// The run's side of a restart: the flow and the structure back at the checkpoint, the field
-// series re-entered; returns the step it was written at.
-long resume(const cfd::io::CheckpointReader& in, const FsiCase& c, cfd::FlowSimulation& sim, PitchCoupling& coupling,
-            cfd::io::FlowFieldWriter& fields, Tallies& t) {
-  const std::string name = in.text("run/case_name");
-  if (name != c.name)
-    throw ConfigError(fmt::format("{}: the checkpoint is of case '{}', not '{}'", in.path().string(), name, c.name));
-  if (const double dt = in.number("run/time_step"); dt != c.time_step)
-    throw ConfigError(fmt::format("{}: the checkpoint's time step is {} s, the case's {} s: a restart keeps the step",
-                                  in.path().string(), dt, c.time_step));
+// The run's side of a restart (after resume_run_identity): the flow and the structure back at the
+// checkpoint, the tallies; returns the step it was written at.
+long resume(const cfd::io::CheckpointReader& in, cfd::FlowSimulation& sim, PitchCoupling& coupling, Tallies& t) {
   sim.resume(cfd::io::read_restart(in, "flow"));
   const auto s = in.doubles("structure/state");
   const auto counters = in.integers("run/counters");
   const auto seconds = in.doubles("run/seconds");
-  const auto index = in.doubles("run/field_index"), value = in.doubles("run/field_value");
-  if (s.size() != 6 || counters.size() != 3 || seconds.size() != 3 || index.size() != value.size())
+  if (s.size() != 6 || counters.size() != 3 || seconds.size() != 3)
     throw IoError(fmt::format("{}: the run's tallies are malformed", in.path().string()));
   PitchCoupling::Restart r;
   r.time = s[0];
@@ -96,9 +81,6 @@ long resume(const cfd::io::CheckpointReader& in, const FsiCase& c, cfd::FlowSimu
   t.flow_total = seconds[0];
   t.coupling_total = seconds[1];
   t.wall = seconds[2];
-  std::vector<std::pair<long, double>> series;
-  for (std::size_t i = 0; i < index.size(); ++i) series.emplace_back(std::lround(index[i]), value[i]);
-  fields.resume(series);
   return counters[0];
 }
 
@@ -149,37 +131,38 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   cfd::FlowSimulation& sim = *sim_ptr;
   PitchCoupling& coupling = *coupling_ptr;
 
+  cfd::io::FlowFieldWriter fields(dir, sim);
   std::unique_ptr<cfd::io::CheckpointReader> in;
-  if (restart) in = std::make_unique<cfd::io::CheckpointReader>(checkpoint);
+  if (restart) {
+    in = std::make_unique<cfd::io::CheckpointReader>(checkpoint);
+    cfd::io::resume_run_identity(*in, c.name, c.time_step, fields);  // before the recorders cut their files back
+  }
   const std::unique_ptr<FsiRecorder> recorder_ptr =
       wing_body ? make_wing_recorder(dir, c, *wing_body, in.get()) : make_section_recorder(dir, c, in.get());
   FsiRecorder& recorder = *recorder_ptr;
-  cfd::io::FlowFieldWriter fields(dir, sim);
   const long n_steps = std::lround((c.end_time - t0) / c.time_step);
   const double period = c.frequency > 0.0 ? 1.0 / c.frequency : 0.0;
   long step = 0, start_step = 0;
   if (in) {
-    start_step = resume(*in, c, sim, coupling, fields, tallies);
+    start_step = resume(*in, sim, coupling, tallies);
     in.reset();
     if (start_step > n_steps)
       throw ConfigError(fmt::format("{}: the checkpoint is at step {}, past the case's end ({} steps)", c.file,
                                     start_step, n_steps));
   }
-  double& flow_total = tallies.flow_total;
-  double& coupling_total = tallies.coupling_total;
-  long& subiterations_total = tallies.subiterations_total;
-  long& steps_not_converged = tallies.steps_not_converged;
   auto finish = [&](const std::string& status, const std::string& message) {
     recorder.flush();
     nlohmann::json s = summary_of(status, message);
     nlohmann::json& r = s["results"] = recorder.results();
     r["steps"] = step;
     r["time[s]"] = coupling.current().time;
-    r["steps_not_converged"] = steps_not_converged;  // outer iterations stopped at the cap
-    r["subiterations_mean"] = step > 0 ? static_cast<double>(subiterations_total) / static_cast<double>(step) : 0.0;
-    r["time_flow_s"] = flow_total;
-    r["time_coupling_s"] = coupling_total;
-    if (flow_total + coupling_total > 0.0) r["coupling_fraction"] = coupling_total / (flow_total + coupling_total);
+    const Tallies& t = tallies;
+    r["steps_not_converged"] = t.steps_not_converged;  // outer iterations stopped at the cap
+    r["subiterations_mean"] = step > 0 ? static_cast<double>(t.subiterations_total) / static_cast<double>(step) : 0.0;
+    r["time_flow_s"] = t.flow_total;
+    r["time_coupling_s"] = t.coupling_total;
+    if (t.flow_total + t.coupling_total > 0.0)
+      r["coupling_fraction"] = t.coupling_total / (t.flow_total + t.coupling_total);
     r["cells"] = sim.mesh().n_cells();
     if (start_step > 0) r["restarted_at_step"] = start_step;
     flapsim::io::write_summary(dir, s);
@@ -199,10 +182,10 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
   try {
     for (step = start_step + 1; step <= n_steps; ++step) {
       const CoupledStep& s = coupling.step(c.time_step);
-      flow_total += s.flow.flow_seconds;
-      coupling_total += s.coupling_seconds;
-      subiterations_total += s.subiterations;
-      if (!s.flow.flow.converged) ++steps_not_converged;
+      tallies.flow_total += s.flow.flow_seconds;
+      tallies.coupling_total += s.coupling_seconds;
+      tallies.subiterations_total += s.subiterations;
+      if (!s.flow.flow.converged) ++tallies.steps_not_converged;
       recorder.record(s, sim);
       recorder.residual(step, s);
       if ((c.output_every > 0 && step % c.output_every == 0) || step == n_steps) fields.write(step, s.time);
@@ -215,10 +198,9 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
       if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
         if (c.checkpoint_every == 0 || step % c.checkpoint_every != 0) save(step);
         if (!(c.output_every > 0 && step % c.output_every == 0)) fields.write(step, s.time);
-        finish("interrupted", fmt::format("stopped by {} after step {}", sig == SIGINT ? "SIGINT" : "SIGTERM", step));
-        throw InterruptedError(fmt::format(
-            "stopped by {} after step {} (t = {:.6g} s); restart file {}: continue with --restart {}",
-            sig == SIGINT ? "SIGINT" : "SIGTERM", step, s.time, checkpoint.string(), dir));
+        const std::string message = flapsim::io::stopped_message(sig, step, s.time, checkpoint.string(), dir);
+        finish("interrupted", message);
+        throw InterruptedError(message);
       }
     }
     --step;
