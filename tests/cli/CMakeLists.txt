@@ -260,6 +260,14 @@ flapsim_cli_test(cfd_diverging_run_stops_and_keeps_its_results 1 [[^flapsim: err
   -- ${FLAPSIM} cfd ${CFD}/cavity_re1000.yaml --out @TMP@/run "--set=blocks.cavity.generate.cells=[16, 16]"
      --set solver.relaxation.velocity=1 --set solver.relaxation.pressure=1 --set solver.convection=central
      --set fluid.kinematic_viscosity=1e-5)
+# A blow-up that stays finite (1e120 fields without a NaN: fringe cells feeding each other on an
+# overlap thinner than the background cells) stops the run all the same, keeping what it computed.
+flapsim_cli_test(cfd_blow_up_with_finite_fields_stops_naming_the_step 1
+  [[^flapsim: error: flow solver: the run diverged in step [12][0-9] \(t = .*cell volumes per time step]]
+  --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/residuals.csv) -gt 15]]
+  -- ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run -q "--set=blocks.background.generate.cells=[48, 24]"
+     --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8
+     --set blocks.cylinder.generate.growth=1.2 --set time.step=0.25s --set time.end=10s)
 flapsim_cli_test(cfd_immersed_cylinder_reports_the_force_on_the_solid 0 [[converged in]]
   --check [[grep -q '"immersed_faces"' @TMP@/run/summary.json && head -1 @TMP@/run/forces.csv | grep -q 'cylinder/outer_total_fx' && grep -q '"cylinder/outer": "immersed solid"' @TMP@/run/summary.json]]
   -- ${FLAPSIM} cfd ${CFD}/cavity_immersed_cylinder.yaml --out @TMP@/run "--set=blocks.background.generate.cells=[30, 30]"

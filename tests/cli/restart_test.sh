@@ -68,9 +68,10 @@ case $mode in
 esac
 
 every=4
+# Coarse, with an overlap of three background cells (a thinner one chains donors and diverges).
 common=(--set "blocks.background.generate.cells=[48, 24]" --set blocks.cylinder.generate.n_around=32
         --set blocks.cylinder.generate.n_radial=8 --set blocks.cylinder.generate.growth=1.2
-        --set time.step=0.25s --set checkpoint.every=$every --quiet)
+        --set blocks.cylinder.transition_width=0.1m --set time.step=0.25s --set checkpoint.every=$every --quiet)
 run() { "$flapsim" cfd "$case" "${common[@]}" "$@"; }
 same() {  # the restarted run's files against the uninterrupted one's
   cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
@@ -98,7 +99,9 @@ case $mode in
     kill -KILL $pid 2>/dev/null || true
     wait $pid 2>/dev/null || true
     done_steps=0
-    [ -f "$tmp/cut/residuals.csv" ] && done_steps=$(( $(wc -l <"$tmp/cut/residuals.csv") - 1 ))
+    # Rows after the header (a file killed before its header was flushed has none).
+    [ -s "$tmp/cut/residuals.csv" ] && done_steps=$(( $(wc -l <"$tmp/cut/residuals.csv") - 1 ))
+    [ "$done_steps" -ge 0 ] || done_steps=0
     if [ ! -f "$tmp/cut/checkpoint.h5" ]; then
       # Killed before the first checkpoint: at most that one step is lost; nothing to restart.
       [ "$done_steps" -le 1 ] || fail "no checkpoint after $done_steps steps"

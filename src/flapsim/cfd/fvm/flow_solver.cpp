@@ -33,6 +33,10 @@ TimeCoefficients time_coefficients(TimeScheme scheme, int levels) {
   return {1.0, -1.0, 0.0};
 }
 
+// rms(div u) * dt above which an unsteady step counts as diverged: a converged incompressible
+// step has it far below 1 (under 1e-2 on the shipped cases); a blow-up passes 10 within a few steps.
+constexpr double kDivergedVolumeFraction = 10.0;
+
 // Finite and not absurdly large (a diverging linear solve can return huge finite values).
 bool all_finite(const FlowState& s) {
   constexpr double huge = 1e150;
@@ -1222,6 +1226,18 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
           backup.step + 1, backup.time + dt, it + 1));
     }
     if (report.converged) break;
+  }
+  // A blow-up with finite values (fringe feedback on an overlap thinner than the cells, seen with
+  // fields of 1e120) must stop the run as well: a net in- or outflow per step of many times the
+  // cells' own volume is no incompressible flow, however few iterations the step took.
+  if (report.divergence_rms * dt > kDivergedVolumeFraction) {
+    s = backup;
+    throw SimulationError(fmt::format(
+        "flow solver: the run diverged in step {} (t = {:.6g} s): the rms of div u is {:.3g} 1/s, "
+        "{:.3g} cell volumes per time step (limit {:g}); a smaller time step, stronger "
+        "under-relaxation or a wider overset overlap may help",
+        backup.step + 1, backup.time + dt, report.divergence_rms, report.divergence_rms * dt,
+        kDivergedVolumeFraction));
   }
   finish_step(s);
   return report;

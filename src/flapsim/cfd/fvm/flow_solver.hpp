@@ -79,8 +79,8 @@ class FlowSolver {
 
   /// One time step of size dt to state.time + dt, with the implicit Euler or BDF2 scheme of the
   /// model (a steady model is refused). `motion`: the mesh has moved for this step. Throws
-  /// SimulationError if the fields stop being finite; the state then holds the last finite
-  /// iterate.
+  /// SimulationError if the fields stop being finite or the step diverges (rms of div u times dt
+  /// above 10 cell volumes); the state is then the one before the step.
   IterationReport advance(FlowState& state, double dt, const GridMotion* motion = nullptr);
 
   /// Steady SIMPLE iterations until the residuals fall below the tolerance or the iteration
