@@ -3,7 +3,10 @@
 // solves it every outer iteration: values assembled, preconditioner/hierarchy rebuilt, solve
 // from x0 = 0 to ||r|| <= 1e-6 ||b||. BoomerAMG (alone) against BiCGStab with ILU(0) and with
 // Jacobi, and hypre's BiCGSTAB preconditioned by BoomerAMG. The timed solve includes the setup
-// (ILU(0) factorisation, AMG hierarchy), because the values change with every assembly.
+// (ILU(0) factorisation, AMG hierarchy), because the values change with every assembly. The
+// agglomeration multigrid (multigrid.hpp) is timed twice: with its agglomerates kept (a static
+// assembly: only the Galerkin operators are recomputed, as in the flow solver) and agglomerated
+// anew for every solve (the first solve after a moving overset step's assembly).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -33,7 +36,8 @@ const Problem& problem(int nx, int ny, int nz) {
   return it->second;
 }
 
-void solve(benchmark::State& state, Method method, Preconditioner preconditioner) {
+void solve(benchmark::State& state, Method method, Preconditioner preconditioner,
+           bool agglomerate_every_solve = false) {
   const int n = static_cast<int>(state.range(0));
   const int nz = static_cast<int>(state.range(1));
   const Problem& p = problem(n, n, nz);
@@ -49,6 +53,7 @@ void solve(benchmark::State& state, Method method, Preconditioner preconditioner
   SolveStats stats;
   for (auto _ : state) {
     x.setZero();
+    if (agglomerate_every_solve) solver->restart_setup();
     stats = solver->solve(p.a, p.b, x);
     benchmark::DoNotOptimize(x.data());
   }
@@ -70,5 +75,11 @@ BENCHMARK_CAPTURE(solve, bicgstab_ilu0, Method::bicgstab, Preconditioner::ilu0)-
 BENCHMARK_CAPTURE(solve, bicgstab_jacobi, Method::bicgstab, Preconditioner::jacobi)->Apply(sizes);
 // hypre's BiCGSTAB with one BoomerAMG V-cycle as preconditioner, for comparison.
 BENCHMARK_CAPTURE(solve, bicgstab_boomeramg, Method::bicgstab, Preconditioner::amg)->Apply(sizes);
+
+// The overset-aware agglomeration multigrid (W-cycle, Gauss-Seidel 1+1, over-correction 1.5).
+BENCHMARK_CAPTURE(solve, bicgstab_multigrid, Method::bicgstab, Preconditioner::multigrid)->Apply(sizes);
+BENCHMARK_CAPTURE(solve, bicgstab_multigrid_new_agglomerates, Method::bicgstab, Preconditioner::multigrid, true)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(solve, multigrid_alone, Method::multigrid, Preconditioner::none)->Apply(sizes);
 
 BENCHMARK_MAIN();

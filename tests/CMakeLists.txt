@@ -62,7 +62,7 @@ gtest_discover_tests(flapsim_fsi_wing_tests TEST_PREFIX "fsi_wing." DISCOVERY_TI
 flapsim_cfd_test_module(calibrate calibrate/test_qs_fit.cpp calibrate/test_calibration_case.cpp)
 target_link_libraries(flapsim_calibrate_tests PRIVATE flapsim_calibrate)
 # Linear solvers (own Krylov + ILU(0)/Jacobi, hypre BoomerAMG) against Eigen's sparse LU.
-flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp)
+flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp cfd/linear/test_multigrid.cpp)
 # Flow solver against published benchmarks (Ghia et al. 1982, Schaefer & Turek 1996): the long runs.
 add_executable(flapsim_cfd_validation_tests validation/test_flow_validation.cpp)
 target_link_libraries(flapsim_cfd_validation_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)

@@ -391,6 +391,27 @@ list(JOIN FSI_COARSE " " FSI_COARSE_TEXT)
 set(P4_RUN "${FLAPSIM} wing ${SHIPPED} --out @TMP@/p4 -q --set time.cycles=3")
 set(JSON_CHECK "python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_check.py")
 set(P4_TRUTH "dict(CL1=1.0,CL2=0.85,CD_max=3.4,C_rot=1.0,C_rd=2.0,C_add=1.0,x_rot=0.5,cop_offset=0.25,cop_slope=0.4)")
+# The agglomeration multigrid (issue 14, Sec. 4.2.2) as the pressure preconditioner of an overset
+# run gives the BoomerAMG run's forces to the outer iterations' tolerance.
+flapsim_cli_test(cfd_agglomeration_multigrid_gives_the_boomeramg_forces_on_overset_grids 0 [[converged in]]
+  --pre "${FLAPSIM} cfd ${CFD}/cavity_overset_cylinder.yaml -q --out @TMP@/ref --set=blocks.background.generate.cells=[60,60] --set blocks.cylinder.generate.n_around=64 --set blocks.cylinder.generate.n_radial=16"
+  --check "${JSON_CHECK} @TMP@/run/summary.json \"'multigrid(W' in s['linear_solvers'] and s['linear_solves_not_converged'] == 0 and all(abs(a - b) < 1e-5 * abs(b) for a, b in zip(s['forces']['cylinder/wall']['force'][:2], r['forces']['cylinder/wall']['force'][:2]))\" @TMP@/ref/summary.json"
+  -- ${FLAPSIM} cfd ${CFD}/cavity_overset_cylinder.yaml --out @TMP@/run "--set=blocks.background.generate.cells=[60,60]"
+     --set blocks.cylinder.generate.n_around=64 --set blocks.cylinder.generate.n_radial=16
+     --set solver.pressure_solver.preconditioner=multigrid)
+# ... and as a solver of its own, with the V-cycle and the ILU(0) smoother, on a moving overset run.
+flapsim_cli_test(cfd_agglomeration_multigrid_alone_runs_a_moving_overset_case 0 [[finished]]
+  --check "${JSON_CHECK} @TMP@/run/summary.json \"s['status'] == 'ok' and s['linear_solvers'].endswith('pressure multigrid(V, ilu0 1+1)') and s['linear_solves_not_converged'] == 0\""
+  -- ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run "--set=blocks.background.generate.cells=[48, 24]"
+     --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8
+     --set blocks.cylinder.generate.growth=1.2 --set blocks.cylinder.transition_width=0.1m --set time.step=0.5s --set time.end=5s
+     "--set=solver.pressure_solver={method: multigrid, tolerance: 1e-6, multigrid: {cycle: V, smoother: ilu0}}")
+flapsim_cli_test(cfd_multigrid_keys_without_the_multigrid_are_named 1
+  [[solver\.pressure_solver\.multigrid: applies to method multigrid or preconditioner multigrid only]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run "--set=solver.pressure_solver.multigrid={cycle: W}")
+flapsim_cli_test(cfd_unknown_multigrid_cycle_is_named 1 [[solver\.pressure_solver\.multigrid\.cycle.*F]]
+  -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run
+     "--set=solver.pressure_solver={preconditioner: multigrid, multigrid: {cycle: F}}")
 flapsim_cli_test(calibrate_recovers_p4_from_a_qs_run_to_1e-6 0 [[objective|parameters converged]]
   --pre ${P4_RUN}
   --check "${JSON_CHECK} @TMP@/cal/summary.json \"all(abs(s['results']['parameters'][k]['value'] - v) < 1e-6 for k, v in ${P4_TRUTH}.items())\""

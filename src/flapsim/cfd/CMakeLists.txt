@@ -53,6 +53,8 @@ add_library(flapsim_cfd
   linear/solve_start.cpp
   linear/ilu0.cpp
   linear/krylov.cpp
+  linear/agglomeration.cpp
+  linear/multigrid.cpp
   linear/mpi_environment.cpp
   linear/hypre_amg.cpp
   fvm/expression.cpp

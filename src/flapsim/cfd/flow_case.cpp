@@ -74,18 +74,41 @@ fvm::VelocityFunction parse_velocity(const Node& parent, const std::string& key,
   };
 }
 
+// The agglomeration multigrid's keys (solver.*_solver.multigrid).
+linear::MultigridSettings parse_multigrid(const Node& n, linear::MultigridSettings m) {
+  m.cycle = linear::parse_cycle(n.choice_or("cycle", {"V", "W"}, std::string(linear::to_string(m.cycle))),
+                                n.where("cycle"));
+  m.smoother = linear::parse_smoother(
+      n.choice_or("smoother", {"gauss-seidel", "ilu0"}, std::string(linear::to_string(m.smoother))),
+      n.where("smoother"));
+  m.group_size = n.integer_or("group_size", m.group_size, 2, 64);
+  m.pre_sweeps = n.integer_or("pre_sweeps", m.pre_sweeps, 0, 20);
+  m.post_sweeps = n.integer_or("post_sweeps", m.post_sweeps, 0, 20);
+  if (m.pre_sweeps + m.post_sweeps == 0) n.fail("post_sweeps", "pre_sweeps + post_sweeps must be at least 1");
+  m.coarsest_rows = n.integer_or("coarsest_rows", m.coarsest_rows, 1, 1000);
+  m.max_levels = n.integer_or("max_levels", m.max_levels, 1, 50);
+  m.correction_factor =
+      n.quantity_or("correction_factor", kOne, m.correction_factor, Bounds{0.0, 2.0, true});
+  n.finish();
+  return m;
+}
+
 linear::LinearSolverSettings parse_linear(const Node& n, linear::LinearSolverSettings s) {
   s.method = linear::parse_method(
-      n.choice_or("method", {"bicgstab", "gmres", "amg"},
-                  s.method == linear::Method::amg ? "amg"
-                  : s.method == linear::Method::gmres ? "gmres" : "bicgstab"),
+      n.choice_or("method", {"bicgstab", "gmres", "amg", "multigrid"}, std::string(linear::to_string(s.method))),
       n.where("method"));
-  const char* pre = s.preconditioner == linear::Preconditioner::ilu0     ? "ilu0"
-                    : s.preconditioner == linear::Preconditioner::jacobi ? "jacobi"
-                    : s.preconditioner == linear::Preconditioner::amg    ? "amg"
-                                                                         : "none";
   s.preconditioner = linear::parse_preconditioner(
-      n.choice_or("preconditioner", {"none", "jacobi", "ilu0", "amg"}, pre), n.where("preconditioner"));
+      n.choice_or("preconditioner", {"none", "jacobi", "ilu0", "amg", "multigrid"},
+                  std::string(s.method == linear::Method::multigrid ? "none" : linear::to_string(s.preconditioner))),
+      n.where("preconditioner"));
+  if (s.method == linear::Method::multigrid && s.preconditioner != linear::Preconditioner::none)
+    n.fail("preconditioner", "method multigrid is the multigrid itself: it takes no preconditioner");
+  const bool multigrid =
+      s.method == linear::Method::multigrid || s.preconditioner == linear::Preconditioner::multigrid;
+  if (n.has("multigrid")) {
+    if (!multigrid) n.fail("multigrid", "applies to method multigrid or preconditioner multigrid only");
+    s.multigrid = parse_multigrid(n.child("multigrid"), s.multigrid);
+  }
   s.relative_tolerance = n.quantity_or("tolerance", kOne, s.relative_tolerance, Bounds::positive());
   s.max_iterations = n.integer_or("max_iterations", s.max_iterations, 1, 100000);
   s.restart = n.integer_or("restart", s.restart, 2, 1000);

@@ -226,6 +226,11 @@ void FlowSolver::set_overset(OversetCoupling coupling, FlowState& s) {
         any = true;
       }
   coupling_ = std::move(coupling);
+  linear::RowStructure rows;
+  rows.status = coupling_.status;
+  rows.block_start.assign(coupling_.block_offsets.begin(), coupling_.block_offsets.end());
+  if (work_ && work_->momentum_solver) work_->momentum_solver->set_row_structure(rows);
+  if (work_ && work_->pressure_solver) work_->pressure_solver->set_row_structure(rows);
   if (any) {
     for (int pass = 0; pass < 64; ++pass) {
       bool missing = false;

@@ -6,6 +6,7 @@ OversetCoupling make_overset_coupling(const overset::Assembly& a,
                                       std::span<const mesh::Index> cell_offsets) {
   OversetCoupling c;
   const mesh::Index n = cell_offsets.back();
+  c.block_offsets.assign(cell_offsets.begin(), cell_offsets.end());
   c.status.assign(static_cast<std::size_t>(n), 1);
   for (std::size_t b = 0; b < a.status.size(); ++b)
     for (std::size_t i = 0; i < a.status[b].size(); ++i)

@@ -19,6 +19,9 @@ struct OversetCoupling {
   std::vector<mesh::Index> offsets;  ///< per union cell (size n + 1): its stencil's range
   std::vector<mesh::Index> donors;   ///< union cell indices
   std::vector<double> weights;
+  /// Block b's cells are union cells [block_offsets[b], block_offsets[b + 1]) (for the
+  /// agglomeration multigrid, which coarsens each block apart).
+  std::vector<mesh::Index> block_offsets;
   bool empty() const { return status.empty(); }
   bool hidden(mesh::Index c) const { return status[c] == 0; }
   bool fringe(mesh::Index c) const { return status[c] == 2; }

@@ -29,10 +29,21 @@ KrylovSolver::KrylovSolver(const LinearSolverSettings& settings) : settings_(set
   if (settings.method == Method::gmres && settings.restart < 1)
     throw ConfigError(
         fmt::format("GMRES restart length {} (must be at least 1)", settings.restart));
+  if (settings.preconditioner == Preconditioner::multigrid)
+    multigrid_ = std::make_unique<AgglomerationMultigrid>(settings.multigrid);
 }
 
 std::string KrylovSolver::name() const {
+  if (multigrid_) return fmt::format("{}+{}", to_string(settings_.method), describe(settings_.multigrid));
   return fmt::format("{}+{}", to_string(settings_.method), to_string(settings_.preconditioner));
+}
+
+void KrylovSolver::restart_setup() {
+  if (multigrid_) multigrid_->reset();
+}
+
+void KrylovSolver::set_row_structure(const RowStructure& rows) {
+  if (multigrid_) multigrid_->set_row_structure(rows);
 }
 
 bool KrylovSolver::setup_preconditioner(const CsrMatrix& a) {
@@ -46,6 +57,8 @@ bool KrylovSolver::setup_preconditioner(const CsrMatrix& a) {
       return true;
     case Preconditioner::ilu0:
       return ilu_.compute(a).info() == Eigen::Success;
+    case Preconditioner::multigrid:
+      return multigrid_->setup(a);
     case Preconditioner::none:
     case Preconditioner::amg:
       return true;
@@ -60,6 +73,10 @@ void KrylovSolver::precondition(Eigen::Ref<const Vector> r, Eigen::Ref<Vector> z
       return;
     case Preconditioner::ilu0:
       ilu_.apply(r, z);
+      return;
+    case Preconditioner::multigrid:
+      z.setZero();
+      multigrid_->cycle(r, z);
       return;
     case Preconditioner::none:
     case Preconditioner::amg:

@@ -20,19 +20,22 @@
 /// Measured: no heap allocation in a repeated solve of the same size and pattern, and the same
 /// time as Eigen::BiCGSTAB<CsrMatrix, Ilu0> for the same iterations (bench_linear.cpp grids).
 /// Ilu0 (ilu0.hpp) still works as an Eigen preconditioner for anyone who wants Eigen's solvers.
+#include <memory>
 #include <string>
 
 #include <Eigen/Dense>
 
 #include "flapsim/cfd/linear/ilu0.hpp"
 #include "flapsim/cfd/linear/linear_solver.hpp"
+#include "flapsim/cfd/linear/multigrid.hpp"
 
 namespace flapsim::cfd::linear {
 
-/// Method::bicgstab or Method::gmres with Preconditioner::none, jacobi or ilu0. The
+/// Method::bicgstab or Method::gmres with Preconditioner::none, jacobi, ilu0 or multigrid (one
+/// cycle of the agglomeration multigrid from a zero guess per application, multigrid.hpp). The
 /// preconditioner is rebuilt on every solve (the values change with every assembly); the
-/// ILU(0) pattern analysis and all work vectors are kept while the size and pattern stay the
-/// same. One iteration is one BiCGStab step (two products with A) or one Arnoldi step of GMRES
+/// ILU(0) pattern analysis, the multigrid's agglomerates and all work vectors are kept while the
+/// size and pattern stay the same. One iteration is one BiCGStab step (two products with A) or one Arnoldi step of GMRES
 /// (one product).
 class KrylovSolver final : public LinearSolver {
  public:
@@ -41,6 +44,8 @@ class KrylovSolver final : public LinearSolver {
 
   SolveStats solve(const CsrMatrix& a, const Vector& b, Vector& x) override;
   std::string name() const override;
+  void restart_setup() override;
+  void set_row_structure(const RowStructure& rows) override;
 
  private:
   /// Builds the preconditioner of A; false when it cannot be built (zero or non-finite diagonal
@@ -53,6 +58,7 @@ class KrylovSolver final : public LinearSolver {
 
   LinearSolverSettings settings_;
   Ilu0 ilu_;
+  std::unique_ptr<AgglomerationMultigrid> multigrid_;  // Preconditioner::multigrid only
   Vector inverse_diagonal_;  // Jacobi
   // Work vectors (BiCGStab uses all, GMRES r_, y_ and z_), kept between solves.
   Vector r_, r_hat_, p_, p_hat_, v_, s_hat_, t_, y_, z_;

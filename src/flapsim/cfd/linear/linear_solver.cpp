@@ -6,9 +6,28 @@
 
 #include "flapsim/cfd/linear/hypre_amg.hpp"
 #include "flapsim/cfd/linear/krylov.hpp"
+#include "flapsim/cfd/linear/multigrid.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::cfd::linear {
+
+namespace {
+
+void check_multigrid_settings(const MultigridSettings& m) {
+  auto bad = [](std::string_view what, int value, std::string_view rule) {
+    throw ConfigError(fmt::format("multigrid: {} {} ({})", what, value, rule));
+  };
+  if (m.group_size < 2) bad("group_size", m.group_size, "at least 2 cells per agglomerate");
+  if (m.pre_sweeps < 0) bad("pre_sweeps", m.pre_sweeps, "at least 0");
+  if (m.post_sweeps < 0) bad("post_sweeps", m.post_sweeps, "at least 0");
+  if (m.pre_sweeps + m.post_sweeps == 0) bad("pre_sweeps + post_sweeps", 0, "at least one sweep");
+  if (m.coarsest_rows < 1) bad("coarsest_rows", m.coarsest_rows, "at least 1");
+  if (m.max_levels < 1) bad("max_levels", m.max_levels, "at least 1");
+  if (!(m.correction_factor > 0.0 && m.correction_factor <= 2.0))
+    throw ConfigError(fmt::format("multigrid: correction_factor {} (above 0, at most 2)", m.correction_factor));
+}
+
+}  // namespace
 
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings) {
   if (!(settings.relative_tolerance >= 0.0) || !(settings.absolute_tolerance >= 0.0) ||
@@ -26,6 +45,18 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
     throw ConfigError(fmt::format("linear solver: setup_reuse {} needs bicgstab or gmres with the amg "
                                   "preconditioner (method {}, preconditioner {})", settings.setup_reuse,
                                   to_string(settings.method), to_string(settings.preconditioner)));
+  const bool multigrid =
+      settings.method == Method::multigrid || settings.preconditioner == Preconditioner::multigrid;
+  if (multigrid) check_multigrid_settings(settings.multigrid);
+  if (settings.method == Method::multigrid) {
+    if (settings.preconditioner != Preconditioner::none &&
+        settings.preconditioner != Preconditioner::multigrid)
+      throw ConfigError(fmt::format("linear solver: method multigrid takes no preconditioner "
+                                    "(given {})", to_string(settings.preconditioner)));
+    return std::make_unique<MultigridSolver>(settings);
+  }
+  if (settings.method == Method::amg && settings.preconditioner == Preconditioner::multigrid)
+    throw ConfigError("linear solver: method amg (BoomerAMG) cannot take the multigrid preconditioner");
   if (settings.method == Method::amg || settings.preconditioner == Preconditioner::amg)
     return std::make_unique<HypreSolver>(settings);
   return std::make_unique<KrylovSolver>(settings);
@@ -35,8 +66,9 @@ Method parse_method(std::string_view text, std::string_view where) {
   if (text == "bicgstab") return Method::bicgstab;
   if (text == "gmres") return Method::gmres;
   if (text == "amg") return Method::amg;
-  throw ConfigError(
-      fmt::format("{}: unknown linear solver '{}' (bicgstab, gmres or amg)", where, text));
+  if (text == "multigrid") return Method::multigrid;
+  throw ConfigError(fmt::format("{}: unknown linear solver '{}' (bicgstab, gmres, amg or multigrid)",
+                                where, text));
 }
 
 Preconditioner parse_preconditioner(std::string_view text, std::string_view where) {
@@ -44,8 +76,21 @@ Preconditioner parse_preconditioner(std::string_view text, std::string_view wher
   if (text == "jacobi") return Preconditioner::jacobi;
   if (text == "ilu0") return Preconditioner::ilu0;
   if (text == "amg") return Preconditioner::amg;
-  throw ConfigError(
-      fmt::format("{}: unknown preconditioner '{}' (none, jacobi, ilu0 or amg)", where, text));
+  if (text == "multigrid") return Preconditioner::multigrid;
+  throw ConfigError(fmt::format(
+      "{}: unknown preconditioner '{}' (none, jacobi, ilu0, amg or multigrid)", where, text));
+}
+
+Cycle parse_cycle(std::string_view text, std::string_view where) {
+  if (text == "V") return Cycle::v;
+  if (text == "W") return Cycle::w;
+  throw ConfigError(fmt::format("{}: unknown multigrid cycle '{}' (V or W)", where, text));
+}
+
+Smoother parse_smoother(std::string_view text, std::string_view where) {
+  if (text == "gauss-seidel") return Smoother::gauss_seidel;
+  if (text == "ilu0") return Smoother::ilu0;
+  throw ConfigError(fmt::format("{}: unknown smoother '{}' (gauss-seidel or ilu0)", where, text));
 }
 
 std::string_view to_string(Method method) {
@@ -56,6 +101,8 @@ std::string_view to_string(Method method) {
       return "gmres";
     case Method::amg:
       return "amg";
+    case Method::multigrid:
+      return "multigrid";
   }
   return "?";
 }
@@ -70,8 +117,18 @@ std::string_view to_string(Preconditioner preconditioner) {
       return "ilu0";
     case Preconditioner::amg:
       return "amg";
+    case Preconditioner::multigrid:
+      return "multigrid";
   }
   return "?";
+}
+
+std::string_view to_string(Cycle cycle) {
+  return cycle == Cycle::w ? "W" : "V";
+}
+
+std::string_view to_string(Smoother smoother) {
+  return smoother == Smoother::ilu0 ? "ilu0" : "gauss-seidel";
 }
 
 }  // namespace flapsim::cfd::linear

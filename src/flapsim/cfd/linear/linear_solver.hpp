@@ -2,10 +2,12 @@
 /// @file
 /// Sparse linear systems of the finite-volume solver (spec/cfd.md §5.1, §6): CSR matrices and a
 /// solver interface, so that each equation (momentum, pressure correction) picks its backend
-/// (Krylov with ILU(0)/Jacobi, hypre BoomerAMG, later the in-house overset multigrid).
+/// (Krylov with ILU(0)/Jacobi, hypre BoomerAMG, the overset-aware agglomeration multigrid).
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Sparse>
 
@@ -17,10 +19,46 @@ namespace flapsim::cfd::linear {
 using CsrMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 using Vector = Eigen::VectorXd;
 
-/// Krylov method or stand-alone multigrid.
-enum class Method { bicgstab, gmres, amg };
-/// Preconditioner of a Krylov method (ignored by Method::amg).
-enum class Preconditioner { none, jacobi, ilu0, amg };
+/// Krylov method or stand-alone multigrid (amg: hypre's BoomerAMG; multigrid: the overset-aware
+/// agglomeration multigrid of spec/cfd.md §6, multigrid.hpp).
+enum class Method { bicgstab, gmres, amg, multigrid };
+/// Preconditioner of a Krylov method (ignored by Method::amg and Method::multigrid).
+enum class Preconditioner { none, jacobi, ilu0, amg, multigrid };
+
+/// Multigrid cycle: one coarse-grid correction per level (V) or two (W).
+enum class Cycle { v, w };
+/// Smoother of the agglomeration multigrid: Gauss-Seidel (forward before the coarse
+/// correction, backward after it) or ILU(0) (x += (LU)^-1 (b - A x)).
+enum class Smoother { gauss_seidel, ilu0 };
+
+/// The agglomeration multigrid's settings (Table 4.4: groups of about 4 cells). Cycle, smoother
+/// and correction are not given in the dissertation; the defaults are what converged fastest on
+/// the Poisson and overset systems of tests/cfd/linear/test_multigrid.cpp (docs/performance.md):
+/// the piecewise-constant prolongation of additive correction under-corrects smooth errors, which
+/// a W-cycle and an over-correction make up (D. Braess, Computing 55 (1995) 379-393: a factor
+/// of about 1.5-2 on the coarse correction).
+struct MultigridSettings {
+  Cycle cycle = Cycle::w;
+  Smoother smoother = Smoother::gauss_seidel;
+  int group_size = 4;     ///< cells per agglomerate (interpolation cells may enlarge it)
+  int pre_sweeps = 1;     ///< smoothing sweeps before the coarse correction, per level
+  int post_sweeps = 1;    ///< and after it
+  int coarsest_rows = 64; ///< coarsen until a level has at most this many rows (then a direct solve)
+  double correction_factor = 1.5;  ///< the coarse correction is added times this (1: plain)
+  int max_levels = 25;
+};
+
+/// What the rows of a system are, for the agglomeration multigrid (spec/cfd.md §6, problems
+/// P1/P2): the matrix alone cannot tell, because a hidden row holds only its diagonal and an
+/// interpolation row holds weights into another block instead of its mesh neighbours.
+struct RowStructure {
+  /// Per row, the overset status of its cell: 0 hidden, 1 regular, 2 interpolation (fringe), as
+  /// in fvm::OversetCoupling. Empty: every row regular.
+  std::vector<std::uint8_t> status;
+  /// Rows of block b are [block_start[b], block_start[b + 1]). Empty: one block.
+  std::vector<int> block_start;
+  bool operator==(const RowStructure&) const = default;
+};
 
 /// Settings of one equation's solver. Converged when ||b - A x||_2 <= max(relative_tolerance *
 /// ||b - A x0||_2, absolute_tolerance).
@@ -37,6 +75,8 @@ struct LinearSolverSettings {
   /// part of a preconditioned solve. The Krylov method always uses the current matrix. Only for
   /// bicgstab/gmres with the amg preconditioner.
   int setup_reuse = 1;
+  /// Method::multigrid and Preconditioner::multigrid.
+  MultigridSettings multigrid;
 };
 
 /// What one solve did.
@@ -62,22 +102,33 @@ class LinearSolver {
   /// one across solves, hypre with setup_reuse > 1): a saved and restored flow then repeats the
   /// same solves exactly.
   virtual void restart_setup() {}
+  /// The rows' overset status and blocks, for a backend that coarsens by them (the agglomeration
+  /// multigrid; the others ignore it). Holds for later solves until it is set again.
+  virtual void set_row_structure(const RowStructure& /*rows*/) {}
 };
 
 /// The backend for the settings. Throws ConfigError for a combination that does not exist
 /// (e.g. amg with a preconditioner other than none/amg), a negative or non-finite tolerance,
 /// negative max_iterations or (GMRES) a restart below 1. Backends: KrylovSolver (krylov.hpp) for
-/// bicgstab/gmres with none/jacobi/ilu0, HypreSolver (hypre_amg.hpp) for amg and for
-/// bicgstab/gmres preconditioned by amg (hypre's own BiCGSTAB/GMRES).
+/// bicgstab/gmres with none/jacobi/ilu0/multigrid, HypreSolver (hypre_amg.hpp) for amg and for
+/// bicgstab/gmres preconditioned by amg (hypre's own BiCGSTAB/GMRES), MultigridSolver
+/// (multigrid.hpp) for multigrid. Multigrid settings out of range (group_size below 2, sweeps
+/// below 0 or both 0, coarsest_rows below 1, max_levels below 1, a correction_factor outside
+/// (0, 2]) are a ConfigError too.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
 
-/// Parses "bicgstab", "gmres", "amg" / "none", "jacobi", "ilu0", "amg"; throws ConfigError naming
-/// `where` for anything else.
+/// Parses "bicgstab", "gmres", "amg", "multigrid" / "none", "jacobi", "ilu0", "amg",
+/// "multigrid" / "V", "W" / "gauss-seidel", "ilu0"; throws ConfigError naming `where` for anything
+/// else.
 Method parse_method(std::string_view text, std::string_view where);
 Preconditioner parse_preconditioner(std::string_view text, std::string_view where);
+Cycle parse_cycle(std::string_view text, std::string_view where);
+Smoother parse_smoother(std::string_view text, std::string_view where);
 
-/// The names parse_method / parse_preconditioner accept ("bicgstab", "ilu0", ...).
+/// The names the parsers accept ("bicgstab", "ilu0", "V", "gauss-seidel", ...).
 std::string_view to_string(Method method);
 std::string_view to_string(Preconditioner preconditioner);
+std::string_view to_string(Cycle cycle);
+std::string_view to_string(Smoother smoother);
 
 }  // namespace flapsim::cfd::linear
