@@ -68,6 +68,11 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->Args({128, 1})->Args({256, 1})->Args({48, 48})->Unit(benchmark::kMillisecond);
 }
 
+// The 1 M-unknown 3D Poisson system, for the AMG methods only.
+void million(benchmark::internal::Benchmark* b) {
+  b->Args({100, 100})->Unit(benchmark::kMillisecond)->Iterations(3);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(solve, boomeramg, Method::amg, Preconditioner::none)->Apply(sizes);
@@ -81,5 +86,10 @@ BENCHMARK_CAPTURE(solve, bicgstab_multigrid, Method::bicgstab, Preconditioner::m
 BENCHMARK_CAPTURE(solve, bicgstab_multigrid_new_agglomerates, Method::bicgstab, Preconditioner::multigrid, true)
     ->Apply(sizes);
 BENCHMARK_CAPTURE(solve, multigrid_alone, Method::multigrid, Preconditioner::none)->Apply(sizes);
+BENCHMARK_CAPTURE(solve, boomeramg_1m, Method::amg, Preconditioner::none)->Apply(million);
+BENCHMARK_CAPTURE(solve, bicgstab_boomeramg_1m, Method::bicgstab, Preconditioner::amg)->Apply(million);
+BENCHMARK_CAPTURE(solve, bicgstab_multigrid_1m, Method::bicgstab, Preconditioner::multigrid)->Apply(million);
+BENCHMARK_CAPTURE(solve, bicgstab_multigrid_new_agglomerates_1m, Method::bicgstab, Preconditioner::multigrid, true)
+    ->Apply(million);
 
 BENCHMARK_MAIN();

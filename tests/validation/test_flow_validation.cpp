@@ -113,8 +113,8 @@ TEST(FlowValidation, LidDrivenCavityRe100MatchesGhiaCentrelines) {
   RecordProperty("max_error", std::to_string(e.max_error));
   RecordProperty("rms_error", std::to_string(e.rms_error));
   std::cout << "Re 100, 64x64: max |error| " << e.max_error << ", rms " << e.rms_error << " (lid speeds)\n";
-  EXPECT_LT(e.max_error, 0.02);
-  EXPECT_LT(e.rms_error, 0.01);
+  EXPECT_LT(e.max_error, 0.012);  // 0.0092 and 0.0037 measured (docs/theory/fvm.md)
+  EXPECT_LT(e.rms_error, 0.005);
 }
 
 TEST(FlowValidation, LidDrivenCavityRe1000MatchesGhiaCentrelines) {
@@ -122,8 +122,8 @@ TEST(FlowValidation, LidDrivenCavityRe1000MatchesGhiaCentrelines) {
   RecordProperty("max_error", std::to_string(e.max_error));
   RecordProperty("rms_error", std::to_string(e.rms_error));
   std::cout << "Re 1000, 128x128: max |error| " << e.max_error << ", rms " << e.rms_error << " (lid speeds)\n";
-  EXPECT_LT(e.max_error, 0.04);
-  EXPECT_LT(e.rms_error, 0.02);
+  EXPECT_LT(e.max_error, 0.01);  // 0.0076 and 0.0046 measured (docs/theory/fvm.md)
+  EXPECT_LT(e.rms_error, 0.006);
 }
 
 // Benchmark 2D-1: steady flow past the cylinder at Re = 20; c_D, c_L and delta_p against the

@@ -376,6 +376,48 @@ TEST(FlowSolver, DistortedChannelVelocityIsSmoothWithEitherFaceInterpolation) {
   EXPECT_LT(midpoint, 0.005);
 }
 
+// Fully developed Poiseuille flow through the distorted channel (the exact parabola at the
+// inlet, so the exact solution is that parabola everywhere): the largest velocity error in the
+// distorted section [u_max], with the face values of Eq. (4.16) or (4.17). Unlike the roughness
+// above, this measures the face interpolation itself: the zig-zag centroids make a second
+// difference of the exact u_x non-zero, while the error against the parabola is zero for a
+// scheme exact on quadratics.
+double distorted_poiseuille_error(bool high_order) {
+  generate::DistortedChannelParams p;
+  p.nx = 60;
+  p.ny = 12;
+  p.amplitude = 0.3;
+  const Mesh m = Mesh::from_elements(generate::distorted_channel(p));
+  const analytic::Poiseuille exact{0.01, p.height, 1.7894e-5};
+  FlowModel model = steady_model(
+      m, {{"inlet", inlet([&](const Vec3& x, double) { return exact.velocity(x); })},
+          {"outlet", outlet()}, {"bottom", wall()}, {"top", wall()}},
+      1.225, exact.viscosity);
+  model.coupling.high_order_face_interpolation = high_order;
+  FlowSolver solver(m, model);
+  FlowState s = solver.initial_state(Vec3::Zero(), 0.0);
+  const IterationReport r = solver.solve_steady(s);
+  EXPECT_TRUE(r.converged) << r.outer_iterations;
+  double worst = 0.0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3 x = m.cell_centroid(c);
+    if (x.x() < p.section_start * p.length || x.x() > p.section_end * p.length) continue;
+    worst = std::max(worst, (s.velocity[c] - exact.velocity(x)).norm() / exact.u_max);
+  }
+  return worst;
+}
+
+TEST(FlowSolver, HighOrderFaceValuesOfEq417KeepPoiseuilleFlowExactOnTheDistortedSection) {
+  const double midpoint = distorted_poiseuille_error(false);
+  const double high_order = distorted_poiseuille_error(true);
+  RecordProperty("error_midpoint", std::to_string(midpoint));
+  RecordProperty("error_high_order", std::to_string(high_order));
+  std::cout << "Poiseuille in the distorted section, max |u - u_exact| / u_max: midpoint (4.16) "
+            << midpoint << ", high order (4.17) " << high_order << "\n";
+  EXPECT_LT(high_order, 0.025);        // 0.018 measured
+  EXPECT_GT(midpoint, 4.0 * high_order);  // 10x measured: the test tells the two apart
+}
+
 }  // namespace
 
 namespace {

@@ -3,6 +3,8 @@
 // interface smoothness of the loose pressure coupling (Eq. 4.21) against the strong one (4.11).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -73,14 +75,49 @@ TEST(OversetFlow, CavityWithAnOversetPatchAgreesWithTheSingleBlockStrongCoupling
   const double d = overset_cavity_difference(false);
   RecordProperty("max_velocity_difference", std::to_string(d));
   std::cout << "strong coupling: max |u_overset - u_single| = " << d << " lid speeds\n";
-  EXPECT_LT(d, 0.03);  // lid speeds; the patch is finer, so the fields differ at the mesh error
+  EXPECT_LT(d, 0.0025);  // lid speeds (0.0017 measured); the patch is finer: the mesh error
 }
 
 TEST(OversetFlow, CavityWithAnOversetPatchAgreesWithTheSingleBlockLooseCoupling) {
   const double d = overset_cavity_difference(true);
   RecordProperty("max_velocity_difference", std::to_string(d));
   std::cout << "loose coupling: max |u_overset - u_single| = " << d << " lid speeds\n";
-  EXPECT_LT(d, 0.03);
+  EXPECT_LT(d, 0.0025);  // 0.0017 measured
+}
+
+// The pressure-correction matrices of the overset cavity (hidden hole, fringe rows into the other
+// block) at a refinement: the mean BiCGStab iterations per pressure solve with the agglomeration
+// multigrid over the first 40 outer iterations (issue 14: counts that do not grow with the mesh).
+double overset_pressure_iterations(int n, linear::Preconditioner preconditioner) {
+  const auto lid = [](const Vec3&, double) { return Vec3(1.0, 0.0, 0.0); };
+  FlowModel model = cavity_model(false);
+  model.coupling.max_outer_iterations = 40;
+  model.coupling.pressure_solver.preconditioner = preconditioner;
+  model.coupling.pressure_solver.setup_reuse = 1;
+  auto o = make_overset_run(rectangle(n, n, 0.0, 0.0, 1.0, 1.0), patch_block(3 * n / 4, 0.2, 0.3, Vec3(0.5, 0.55, 0)),
+                            0.08, model, {{"bg/jmax", wall(lid)}}, Vec3::Zero());
+  double sum = 0.0;
+  int count = 0;
+  o->solver->solve_steady(o->state, [&](const IterationReport& r) {
+    sum += r.pressure_iterations;
+    ++count;
+  });
+  return sum / count;
+}
+
+TEST(OversetFlow, AgglomerationMultigridIterationsDoNotGrowWithTheOversetMesh) {
+  std::vector<double> mg, ilu;
+  for (int n : {40, 80, 160}) {
+    mg.push_back(overset_pressure_iterations(n, linear::Preconditioner::multigrid));
+    if (n < 160) ilu.push_back(overset_pressure_iterations(n, linear::Preconditioner::ilu0));
+    std::cout << n << "^2 background: mean pressure iterations, multigrid " << mg.back()
+              << (n < 160 ? fmt::format(", ILU(0) {}", ilu.back()) : std::string()) << "\n";
+  }
+  RecordProperty("multigrid_iterations", fmt::format("{} {} {}", mg[0], mg[1], mg[2]));
+  // 14.9, 17.0, 19.7 measured over 16x the cells, where ILU(0)'s went 78, 174 (300, its limit,
+  // on 160^2); without the row scaling of the interpolation rows (multigrid.hpp) it was 22, 29, 83.
+  EXPECT_LT(mg[2], 1.5 * mg[0]);
+  EXPECT_GT(ilu[1], 1.8 * ilu[0]);
 }
 
 // Uniform flow through a background with a block moving and turning inside it.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <set>
 #include <vector>
 
@@ -236,7 +237,18 @@ TEST(AgglomerationMultigrid, CoarseOperatorsArePTransposeAP) {
   mg.set_row_structure(s.rows);
   ASSERT_TRUE(mg.setup(s.a));
   ASSERT_GE(mg.levels(), 3);
-  ColMatrix fine(s.a);
+  // The hierarchy is that of D A, D scaling each interpolation row to the couplings of the
+  // regular rows of its block that refer to it (multigrid.hpp): D_ii = sum_k |a_ki| / |a_ii|.
+  Vector d = Vector::Ones(s.a.rows());
+  Vector coupling = Vector::Zero(s.a.rows());
+  for (int k = 0; k < s.a.rows(); ++k)
+    if (s.rows.status[k] == 1)
+      for (CsrMatrix::InnerIterator it(s.a, k); it; ++it)
+        if (s.rows.status[it.col()] == 2) coupling[it.col()] += std::abs(it.value());
+  for (int i = 0; i < s.a.rows(); ++i)
+    if (s.rows.status[i] == 2 && coupling[i] > 0.0) d[i] = coupling[i] / std::abs(s.a.coeff(i, i));
+  EXPECT_GT(d.maxCoeff(), 1.0);
+  ColMatrix fine = ColMatrix(d.asDiagonal() * ColMatrix(s.a));
   for (int l = 0; l + 1 < mg.levels(); ++l) {
     const ColMatrix p = prolongation(mg.coarse_of(l), mg.rows(l + 1));
     const ColMatrix expected = ColMatrix(p.transpose()) * fine * p;
@@ -248,7 +260,7 @@ TEST(AgglomerationMultigrid, CoarseOperatorsArePTransposeAP) {
   CsrMatrix scaled = s.a * 3.0;
   ASSERT_TRUE(mg.setup(scaled));
   const ColMatrix p = prolongation(mg.coarse_of(0), mg.rows(1));
-  const ColMatrix expected = ColMatrix(p.transpose()) * ColMatrix(scaled) * p;
+  const ColMatrix expected = ColMatrix(p.transpose()) * ColMatrix(d.asDiagonal() * ColMatrix(scaled)) * p;
   EXPECT_LT((Eigen::MatrixXd(expected) - Eigen::MatrixXd(ColMatrix(mg.coarse_matrix(1)))).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT(mg.operator_complexity(), 1.0);
   EXPECT_LT(mg.operator_complexity(), 2.0);
@@ -379,4 +391,48 @@ TEST(MultigridSolver, SettingsOutOfRangeAreConfigErrors) {
   EXPECT_THROW(parse_cycle("F", "here"), flapsim::ConfigError);
   EXPECT_EQ(parse_smoother("gauss-seidel", "here"), Smoother::gauss_seidel);
   EXPECT_THROW(parse_smoother("jacobi", "here"), flapsim::ConfigError);
+}
+
+namespace {
+
+// The cell-centred Poisson system of finite_volume_matrix (unit cells, Dirichlet 0 at half a cell
+// outside) for the manufactured solution u = prod sin(pi (i + 1/2) / n) of each direction: b = A u,
+// so the exact discrete solution is known and smooth at every refinement.
+Vector manufactured(int nx, int ny, int nz, Vector& exact) {
+  const CsrMatrix a = finite_volume_matrix(nx, ny, nz, Walls::dirichlet);
+  exact.resize(a.rows());
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double u = std::sin(std::numbers::pi * (i + 0.5) / nx) * std::sin(std::numbers::pi * (j + 0.5) / ny);
+        if (nz > 1) u *= std::sin(std::numbers::pi * (k + 0.5) / nz);
+        exact[i + nx * (j + ny * k)] = u;
+      }
+  return a * exact;
+}
+
+std::vector<int> manufactured_iterations(const std::vector<int>& sizes, bool three_d) {
+  std::vector<int> its;
+  for (int n : sizes) {
+    Vector exact;
+    const Vector b = manufactured(n, n, three_d ? n : 1, exact);
+    const CsrMatrix a = finite_volume_matrix(n, n, three_d ? n : 1, Walls::dirichlet);
+    auto solver = make_linear_solver(multigrid_settings(Method::bicgstab, Preconditioner::multigrid, 1e-8));
+    Vector x;
+    const SolveStats st = solver->solve(a, b, x);
+    EXPECT_TRUE(st.converged) << n;
+    EXPECT_LT((x - exact).norm() / exact.norm(), 1e-6) << n;
+    std::printf("manufactured %s %d: %d iterations\n", three_d ? "3D" : "2D", n, st.iterations);
+    its.push_back(st.iterations);
+  }
+  return its;
+}
+
+}  // namespace
+
+TEST(MultigridSolver, IterationsDoNotGrowWithRefinementOnManufactured2dAnd3dPoisson) {
+  const auto two = manufactured_iterations({64, 128, 256}, false);
+  const auto three = manufactured_iterations({16, 32, 48}, true);
+  EXPECT_LE(two.back(), 1.5 * two.front());      // 16x the cells
+  EXPECT_LE(three.back(), 1.5 * three.front());  // 27x the cells
 }

@@ -151,6 +151,39 @@ bool AgglomerationMultigrid::prepare_level(int level) {
   return true;
 }
 
+bool AgglomerationMultigrid::scale_interpolation_rows(const CsrMatrix& a) {
+  if (rows_.status.empty()) return false;
+  const int n = static_cast<int>(a.rows());
+  // Scale of interpolation row i: the sum of |a_ki| over the regular rows k of its own block that
+  // couple to it (the diagonal a finite-volume row of that cell would have).
+  row_scale_.setZero(n);
+  const int* start = a.outerIndexPtr();
+  const int* col = a.innerIndexPtr();
+  const double* val = a.valuePtr();
+  for (int k = 0; k < n; ++k) {
+    if (rows_.status[k] != 1) continue;
+    for (int e = start[k]; e < start[k + 1]; ++e)
+      if (rows_.status[col[e]] == 2 && col[e] != k) row_scale_[col[e]] += std::abs(val[e]);
+  }
+  bool any = false;
+  for (int i = 0; i < n; ++i) {
+    if (rows_.status[i] != 2 || row_scale_[i] == 0.0 || !std::isfinite(row_scale_[i])) {
+      row_scale_[i] = 1.0;
+      continue;
+    }
+    double diagonal = 0.0;
+    for (int e = start[i]; e < start[i + 1]; ++e)
+      if (col[e] == i) diagonal = std::abs(val[e]);
+    row_scale_[i] = diagonal > 0.0 ? row_scale_[i] / diagonal : 1.0;
+    any = any || row_scale_[i] != 1.0;
+  }
+  if (!any) return false;
+  scaled_ = a;
+  for (int i = 0; i < n; ++i)
+    for (int e = start[i]; e < start[i + 1]; ++e) scaled_.valuePtr()[e] *= row_scale_[i];
+  return true;
+}
+
 bool AgglomerationMultigrid::setup(const CsrMatrix& a) {
   if (a.rows() != a.cols()) throw std::invalid_argument("multigrid: the matrix is not square");
   if (!a.isCompressed()) throw std::invalid_argument("multigrid: the matrix is not compressed");
@@ -159,9 +192,10 @@ bool AgglomerationMultigrid::setup(const CsrMatrix& a) {
       static_cast<Eigen::Index>(pattern_column_.size()) == a.nonZeros() &&
       std::equal(pattern_start_.begin(), pattern_start_.end(), a.outerIndexPtr()) &&
       std::equal(pattern_column_.begin(), pattern_column_.end(), a.innerIndexPtr());
-  a0_ = &a;
+  scaled_rows_ = scale_interpolation_rows(a);
+  a0_ = scaled_rows_ ? &scaled_ : &a;
   if (!same_pattern)
-    build_hierarchy(a);
+    build_hierarchy(*a0_);
   else
     for (int l = 0; l + 1 < levels(); ++l) galerkin(l, matrix(l));  // finest first
   for (int l = 0; l < levels(); ++l)
@@ -228,7 +262,12 @@ void AgglomerationMultigrid::cycle_at(int level, Eigen::Ref<const Vector> b, Eig
 
 void AgglomerationMultigrid::cycle(Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x) {
   if (levels_.empty() || a0_ == nullptr) throw std::logic_error("multigrid: cycle() before setup()");
-  cycle_at(0, b, x);
+  if (!scaled_rows_) {
+    cycle_at(0, b, x);
+    return;
+  }
+  scaled_b_ = row_scale_.cwiseProduct(b);
+  cycle_at(0, scaled_b_, x);
 }
 
 MultigridSolver::MultigridSolver(const LinearSolverSettings& settings)

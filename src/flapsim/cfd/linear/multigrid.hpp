@@ -71,8 +71,19 @@ class AgglomerationMultigrid {
   void smooth(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x, int sweeps, bool forward);
   void cycle_at(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x);
 
+  /// Row scales for the interpolation rows (1 elsewhere); false when none differs from 1.
+  bool scale_interpolation_rows(const CsrMatrix& a);
+
   MultigridSettings settings_;
   RowStructure rows_;
+  // The interpolation rows scaled to their block's couplings (D A, D diagonal): a fringe row is
+  // 1 on the diagonal and weights off it, while the finite-volume rows around it scale with the
+  // mesh, so an agglomerate summing both weighted the interpolation constraint by the mesh size
+  // (the iterations on an overset cavity grew from 22 to 83 over 16x the cells). The cycles solve
+  // D A x = D b, which has the same solution.
+  CsrMatrix scaled_;
+  Vector row_scale_, scaled_b_;
+  bool scaled_rows_ = false;
   bool stale_ = true;
   std::vector<int> pattern_start_, pattern_column_;  // A's pattern when the hierarchy was built
   const CsrMatrix* a0_ = nullptr;
