@@ -48,14 +48,26 @@ FlowModel cavity_model(const Mesh& m, int outer) {
   return model;
 }
 
+// 0: the agglomeration multigrid; k >= 1: BoomerAMG, k solves per hierarchy.
+void use_pressure_solver(FlowModel& model, int boomeramg_reuse) {
+  if (boomeramg_reuse == 0) {
+    model.coupling.pressure_solver.preconditioner = flapsim::cfd::linear::Preconditioner::multigrid;
+    model.coupling.pressure_solver.setup_reuse = 1;
+    return;
+  }
+  model.coupling.pressure_solver.preconditioner = flapsim::cfd::linear::Preconditioner::amg;
+  model.coupling.pressure_solver.setup_reuse = boomeramg_reuse;
+}
+
 void CavityStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int outer = static_cast<int>(state.range(1));
   const Mesh m = cavity_mesh(n);
   FlowModel model = cavity_model(m, outer);
-  // Third argument: pressure solves per BoomerAMG hierarchy (1: rebuilt for every solve);
+  // Third argument: 0 for the agglomeration multigrid (the default pressure preconditioner),
+  // else BoomerAMG with that many pressure solves per hierarchy (1: rebuilt for every solve);
   // fourth: pressure correctors per outer iteration (2: PISO as icoFoam runs it, unrelaxed).
-  model.coupling.pressure_solver.setup_reuse = static_cast<int>(state.range(2));
+  use_pressure_solver(model, static_cast<int>(state.range(2)));
   model.coupling.pressure_correctors = static_cast<int>(state.range(3));
   if (model.coupling.pressure_correctors > 1)
     model.coupling.velocity_relaxation = model.coupling.pressure_relaxation = 1.0;
@@ -73,6 +85,8 @@ void CavityStep(benchmark::State& state) {
 BENCHMARK(CavityStep)->Args({128, 2, 1, 1})->Args({128, 3, 1, 1})->Args({256, 2, 1, 1})->Args({256, 3, 1, 1})
     ->Args({128, 2, 2, 1})->Args({128, 3, 3, 1})->Args({256, 2, 2, 1})->Args({256, 3, 3, 1})
     ->Args({128, 1, 2, 2})->Args({256, 1, 2, 2})
+    ->Args({128, 2, 0, 1})->Args({128, 3, 0, 1})->Args({256, 2, 0, 1})->Args({256, 3, 0, 1})
+    ->Args({128, 1, 0, 2})->Args({256, 1, 0, 2})
     ->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // One step of the moving cylinder on overset grids: move the block, assemble, advance.
@@ -95,6 +109,7 @@ void MovingOversetStep(benchmark::State& state) {
       if (u >= 0) model.boundaries[static_cast<std::size_t>(u)] = c.block_boundaries[b][i];
     }
   model.coupling.first_step_outer_iterations = model.coupling.max_outer_iterations;
+  use_pressure_solver(model, static_cast<int>(state.range(0)));  // as in CavityStep
   FlowSolver solver(join.mesh, model);
   FlowState s = solver.initial_state(Vec3::Zero(), 0.0);
   overset::Assembly a;
@@ -123,7 +138,7 @@ void MovingOversetStep(benchmark::State& state) {
   state.counters["cells"] = join.mesh.n_cells();
   state.counters["outer_iterations"] = model.coupling.max_outer_iterations;
 }
-BENCHMARK(MovingOversetStep)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(MovingOversetStep)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
 

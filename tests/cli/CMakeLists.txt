@@ -261,9 +261,11 @@ flapsim_cli_test(cfd_diverging_run_stops_and_keeps_its_results 1 [[^flapsim: err
      --set solver.relaxation.velocity=1 --set solver.relaxation.pressure=1 --set solver.convection=central
      --set fluid.kinematic_viscosity=1e-5)
 # A blow-up that stays finite (1e120 fields without a NaN: fringe cells feeding each other on an
-# overlap thinner than the background cells) stops the run all the same, keeping what it computed.
+# overlap thinner than the background cells) stops the run all the same, keeping what it computed
+# (the step it is caught in depends on the linear solvers' path: 20 with BoomerAMG, 32 with the
+# multigrid).
 flapsim_cli_test(cfd_blow_up_with_finite_fields_stops_naming_the_step 1
-  [[^flapsim: error: flow solver: the run diverged in step [12][0-9] \(t = .*cell volumes per time step]]
+  [[^flapsim: error: flow solver: the run diverged in step [0-9]+ \(t = .*cell volumes per time step]]
   --check [[grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/residuals.csv) -gt 15]]
   -- ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run -q "--set=blocks.background.generate.cells=[48, 24]"
      --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8
@@ -391,11 +393,11 @@ list(JOIN FSI_COARSE " " FSI_COARSE_TEXT)
 set(P4_RUN "${FLAPSIM} wing ${SHIPPED} --out @TMP@/p4 -q --set time.cycles=3")
 set(JSON_CHECK "python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_check.py")
 set(P4_TRUTH "dict(CL1=1.0,CL2=0.85,CD_max=3.4,C_rot=1.0,C_rd=2.0,C_add=1.0,x_rot=0.5,cop_offset=0.25,cop_slope=0.4)")
-# The agglomeration multigrid (issue 14, Sec. 4.2.2) as the pressure preconditioner of an overset
-# run gives the BoomerAMG run's forces to the outer iterations' tolerance.
+# The agglomeration multigrid (issue 14, Sec. 4.2.2; the default pressure preconditioner) gives
+# the forces of the BoomerAMG run (the former default) to the outer iterations' tolerance.
 flapsim_cli_test(cfd_agglomeration_multigrid_gives_the_boomeramg_forces_on_overset_grids 0 [[converged in]]
-  --pre "${FLAPSIM} cfd ${CFD}/cavity_overset_cylinder.yaml -q --out @TMP@/ref --set=blocks.background.generate.cells=[60,60] --set blocks.cylinder.generate.n_around=64 --set blocks.cylinder.generate.n_radial=16"
-  --check "${JSON_CHECK} @TMP@/run/summary.json \"'multigrid(W' in s['linear_solvers'] and s['linear_solves_not_converged'] == 0 and all(abs(a - b) < 1e-5 * abs(b) for a, b in zip(s['forces']['cylinder/wall']['force'][:2], r['forces']['cylinder/wall']['force'][:2]))\" @TMP@/ref/summary.json"
+  --pre "${FLAPSIM} cfd ${CFD}/cavity_overset_cylinder.yaml -q --out @TMP@/ref --set=blocks.background.generate.cells=[60,60] --set blocks.cylinder.generate.n_around=64 --set blocks.cylinder.generate.n_radial=16 --set solver.pressure_solver.preconditioner=amg --set solver.pressure_solver.setup_reuse=2"
+  --check "${JSON_CHECK} @TMP@/run/summary.json \"'multigrid(W' in s['linear_solvers'] and 'boomeramg' in r['linear_solvers'] and s['linear_solves_not_converged'] == 0 and all(abs(a - b) < 1e-5 * abs(b) for a, b in zip(s['forces']['cylinder/wall']['force'][:2], r['forces']['cylinder/wall']['force'][:2]))\" @TMP@/ref/summary.json"
   -- ${FLAPSIM} cfd ${CFD}/cavity_overset_cylinder.yaml --out @TMP@/run "--set=blocks.background.generate.cells=[60,60]"
      --set blocks.cylinder.generate.n_around=64 --set blocks.cylinder.generate.n_radial=16
      --set solver.pressure_solver.preconditioner=multigrid)
@@ -408,7 +410,8 @@ flapsim_cli_test(cfd_agglomeration_multigrid_alone_runs_a_moving_overset_case 0 
      "--set=solver.pressure_solver={method: multigrid, tolerance: 1e-6, multigrid: {cycle: V, smoother: ilu0}}")
 flapsim_cli_test(cfd_multigrid_keys_without_the_multigrid_are_named 1
   [[solver\.pressure_solver\.multigrid: applies to method multigrid or preconditioner multigrid only]]
-  -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run "--set=solver.pressure_solver.multigrid={cycle: W}")
+  -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run
+     "--set=solver.pressure_solver={preconditioner: amg, multigrid: {cycle: W}}")
 flapsim_cli_test(cfd_unknown_multigrid_cycle_is_named 1 [[solver\.pressure_solver\.multigrid\.cycle.*F]]
   -- ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml --out @TMP@/run
      "--set=solver.pressure_solver={preconditioner: multigrid, multigrid: {cycle: F}}")

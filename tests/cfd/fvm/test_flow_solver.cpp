@@ -372,8 +372,8 @@ TEST(FlowSolver, DistortedChannelVelocityIsSmoothWithEitherFaceInterpolation) {
   RecordProperty("roughness_high_order", std::to_string(high_order));
   std::cout << "u_x roughness in the distorted section: midpoint (4.16) " << midpoint
             << ", high order (4.17) " << high_order << "\n";
-  EXPECT_LT(high_order, 0.005);
-  EXPECT_LT(midpoint, 0.005);
+  EXPECT_LT(high_order, 0.003);  // 0.0020 and 0.0021 measured
+  EXPECT_LT(midpoint, 0.003);
 }
 
 // Fully developed Poiseuille flow through the distorted channel (the exact parabola at the

@@ -70,13 +70,13 @@ struct PressureVelocityCoupling {
   int non_orthogonal_correctors = -1;
   linear::LinearSolverSettings momentum_solver{linear::Method::bicgstab,
                                                linear::Preconditioner::ilu0, 1e-3, 1e-30, 200, 30, 1, {}};
-  /// BoomerAMG inside BiCGStab rather than alone: the interpolation rows of overset grids make
-  /// the matrix non-symmetric and not an M-matrix (spec/cfd.md §6 P0, P2), where a stand-alone
-  /// AMG cycle can diverge. One hierarchy serves two consecutive solves (setup_reuse): the
-  /// matrix changes little between outer iterations, and the cavity steps of bench_cfd.cpp
-  /// take 15-25 % less time (docs/performance.md).
-  linear::LinearSolverSettings pressure_solver{linear::Method::bicgstab, linear::Preconditioner::amg,
-                                               1e-3, 1e-30, 200, 30, 2, {}};
+  /// The overset-aware agglomeration multigrid (Sec. 4.2.2) inside BiCGStab rather than alone:
+  /// the interpolation rows of overset grids make the matrix non-symmetric and not an M-matrix
+  /// (spec/cfd.md §6 P0, P2), where a stand-alone cycle needs many more iterations. Every shipped
+  /// flow case ran 16-33 % faster with it than with hypre's BoomerAMG inside BiCGStab (one
+  /// hierarchy per two solves), the former default, to the same forces (docs/performance.md).
+  linear::LinearSolverSettings pressure_solver{linear::Method::bicgstab, linear::Preconditioner::multigrid,
+                                               1e-3, 1e-30, 200, 30, 1, {}};
 };
 
 /// Momentum source per unit volume [N/m^3] at position x and time t (manufactured solutions).
