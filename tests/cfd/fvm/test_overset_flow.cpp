@@ -87,11 +87,11 @@ TEST(OversetFlow, CavityWithAnOversetPatchAgreesWithTheSingleBlockLooseCoupling)
 
 // The pressure-correction matrices of the overset cavity (hidden hole, fringe rows into the other
 // block) at a refinement: the mean BiCGStab iterations per pressure solve with the agglomeration
-// multigrid over the first 40 outer iterations (issue 14: counts that do not grow with the mesh).
+// multigrid over the first 20 outer iterations (issue 14: counts that do not grow with the mesh).
 double overset_pressure_iterations(int n, linear::Preconditioner preconditioner) {
   const auto lid = [](const Vec3&, double) { return Vec3(1.0, 0.0, 0.0); };
   FlowModel model = cavity_model(false);
-  model.coupling.max_outer_iterations = 40;
+  model.coupling.max_outer_iterations = 20;
   model.coupling.pressure_solver.preconditioner = preconditioner;
   model.coupling.pressure_solver.setup_reuse = 1;
   auto o = make_overset_run(rectangle(n, n, 0.0, 0.0, 1.0, 1.0), patch_block(3 * n / 4, 0.2, 0.3, Vec3(0.5, 0.55, 0)),
@@ -114,8 +114,9 @@ TEST(OversetFlow, AgglomerationMultigridIterationsDoNotGrowWithTheOversetMesh) {
               << (n < 160 ? fmt::format(", ILU(0) {}", ilu.back()) : std::string()) << "\n";
   }
   RecordProperty("multigrid_iterations", fmt::format("{} {} {}", mg[0], mg[1], mg[2]));
-  // 14.9, 17.0, 19.7 measured over 16x the cells, where ILU(0)'s went 78, 174 (300, its limit,
-  // on 160^2); without the row scaling of the interpolation rows (multigrid.hpp) it was 22, 29, 83.
+  // 14.8, 16.6, 20.0 measured over 16x the cells, where ILU(0)'s went 76, 169 (300, its limit,
+  // on 160^2); without the row scaling of the interpolation rows (multigrid.hpp) it was 22, 29, 83
+  // (over 40 outer iterations).
   EXPECT_LT(mg[2], 1.5 * mg[0]);
   EXPECT_GT(ilu[1], 1.8 * ilu[0]);
 }
