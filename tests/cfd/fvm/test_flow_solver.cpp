@@ -332,11 +332,17 @@ using namespace flapsim::cfd::fvm::testing;
 // Fig. 4.11: developing channel flow through a partially distorted mesh; roughness of u_x
 // across the distorted section (mean |second difference| along each column, relative to the
 // mean velocity), with the face interpolation of Eq. (4.16) or (4.17).
-double channel_roughness(bool high_order) {
+// The Fig. 4.11 channel of these tests: 60 x 12 cells, the middle third zig-zagged by 0.3 dy.
+generate::DistortedChannelParams test_channel() {
   generate::DistortedChannelParams p;
   p.nx = 60;
   p.ny = 12;
   p.amplitude = 0.3;
+  return p;
+}
+
+double channel_roughness(bool high_order) {
+  const generate::DistortedChannelParams p = test_channel();
   const Mesh m = Mesh::from_elements(generate::distorted_channel(p));
   FlowModel model;  // Fluent's default air, Re_h = 205 (spec/cfd.md §8 case 1)
   model.discretisation.time = TimeScheme::euler;
@@ -383,10 +389,7 @@ TEST(FlowSolver, DistortedChannelVelocityIsSmoothWithEitherFaceInterpolation) {
 // difference of the exact u_x non-zero, while the error against the parabola is zero for a
 // scheme exact on quadratics.
 double distorted_poiseuille_error(bool high_order) {
-  generate::DistortedChannelParams p;
-  p.nx = 60;
-  p.ny = 12;
-  p.amplitude = 0.3;
+  const generate::DistortedChannelParams p = test_channel();
   const Mesh m = Mesh::from_elements(generate::distorted_channel(p));
   const analytic::Poiseuille exact{0.01, p.height, 1.7894e-5};
   FlowModel model = steady_model(

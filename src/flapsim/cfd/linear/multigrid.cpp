@@ -178,7 +178,13 @@ bool AgglomerationMultigrid::scale_interpolation_rows(const CsrMatrix& a) {
     any = any || row_scale_[i] != 1.0;
   }
   if (!any) return false;
-  scaled_ = a;
+  // Same pattern as the scaled copy: the values only (no allocation per solve).
+  if (scaled_.rows() == a.rows() && scaled_.nonZeros() == a.nonZeros() &&
+      std::equal(start, start + n + 1, scaled_.outerIndexPtr()) &&
+      std::equal(col, col + a.nonZeros(), scaled_.innerIndexPtr()))
+    std::copy_n(val, a.nonZeros(), scaled_.valuePtr());
+  else
+    scaled_ = a;
   for (int i = 0; i < n; ++i)
     for (int e = start[i]; e < start[i + 1]; ++e) scaled_.valuePtr()[e] *= row_scale_[i];
   return true;
