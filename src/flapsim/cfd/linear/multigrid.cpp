@@ -109,9 +109,8 @@ void AgglomerationMultigrid::build_hierarchy(const CsrMatrix& a) {
     f.coarse_of = std::move(agg.coarse_of);
     Level next;
     next.a = coarse_pattern(*fine, f.coarse_of, agg.n_coarse, f.galerkin);
-    levels_.push_back(std::move(next));
-    fine = &matrix(levels() - 2);  // the vector may have moved its levels
-    galerkin(levels() - 2, *fine);  // the next agglomeration looks at the coarse values
+    levels_.push_back(std::move(next));  // (may move the levels: fine is re-read below)
+    galerkin(levels() - 2, matrix(levels() - 2));  // the next agglomeration looks at the values
     fine = &levels_.back().a;
     structure = std::move(agg.coarse);
   }
