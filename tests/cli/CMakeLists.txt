@@ -327,7 +327,8 @@ flapsim_cli_test(fsi_strong_water_restart_equals_the_uninterrupted_run 0 [[^$]]
   -- bash ${RESTART_SCRIPT} fsi ${FLAPSIM} ${FSI}/ellipse_free_decay.yaml @TMP@ time.end 10ms 20ms
      --set flow.blocks.wing.generate.n_around=32 --set flow.blocks.wing.generate.n_radial=12 --set checkpoint.every=4)
 flapsim_cli_test(fsi_sigint_stops_a_coupled_run_that_then_restarts_exactly 0 [[^$]]
-  -- bash ${RESTART_SCRIPT} fsi-sigint ${FLAPSIM} ${FSI}/passive_section_air.yaml @TMP@ ${FSI_COARSE} --set checkpoint.every=10)
+  -- bash ${RESTART_SCRIPT} fsi-sigint ${FLAPSIM} ${FSI}/passive_section_air.yaml @TMP@ ${FSI_COARSE}
+  --set time.cycles=1 --set checkpoint.every=10)  # 120 steps: still stepping when SIGINT comes
 flapsim_cli_test(fsi_restart_without_a_checkpoint_is_named 1 [[^flapsim: error: .*/run: no checkpoint\.h5 to restart from]]
   -- ${FLAPSIM} fsi ${FSI}/ellipse_free_decay.yaml --restart @TMP@/run)
 flapsim_cli_test(fsi_staggered_water_diverges_and_keeps_its_results 1

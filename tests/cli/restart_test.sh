@@ -27,9 +27,11 @@ interrupt_when_stepping() {
   # A simple command, so that $! is flapsim's own pid (a function would run in a subshell).
   "$flapsim" "$1" "$case" "${@:2}" --out "$tmp/cut" 2>"$tmp/stderr" &
   local pid=$!
-  for _ in $(seq 600); do
+  # Poll often: the run must still be stepping when the signal arrives (a coarse poll once
+  # let a 30-step run finish first on a fast machine, so the shipped tests run 40-120 steps).
+  for _ in $(seq 3000); do
     [ -f "$tmp/cut/residuals.csv" ] && [ "$(wc -l <"$tmp/cut/residuals.csv")" -ge 3 ] && break
-    sleep 0.1
+    sleep 0.02
   done
   kill -INT $pid
   wait $pid
