@@ -6,6 +6,9 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -53,7 +56,7 @@ void register_cfd_tier_entries(CLI::App& app) {
 
 }  // namespace
 
-int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&)) {
+int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&), const ParallelRun* parallel) {
   // The CFD tier's subcommands go to flapsim-cfd before anything is set up here.
   if (register_linked_cfd_tier == nullptr && argc > 1)
     for (const auto& c : kCfdTierCommands)
@@ -96,19 +99,38 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&)) 
     std::fprintf(stderr, "flapsim: error: unknown subcommand '%s' (known: %s)\n", argv[1], names.c_str());
     return 1;
   }
+  const int ranks = parallel != nullptr ? parallel->ranks() : 1;
+  const int rank = parallel != nullptr ? parallel->rank() : 0;
+  // Several ranks: rank 0 speaks for all when all failed; a rank that failed alone speaks for
+  // itself and ends the job.
+  if (rank != 0) spdlog::set_level(spdlog::level::off);  // rank 0 logs for the job
+  const auto fail = [&](int status, const char* format, const char* what) {
+    const bool all = ranks == 1 || parallel->all_failed();
+    if (rank == 0 || !all) {
+      if (ranks > 1 && !all) std::fprintf(stderr, "\nflapsim: rank %d of %d:", rank, ranks);
+      std::fprintf(stderr, format, what);
+      std::fflush(stderr);
+    }
+    if (!all) parallel->abort(status);
+    return status;
+  };
   try {
+    if (ranks > 1 && argc > 1 && argv[1][0] != '-' &&
+        std::find(std::begin(kParallelCommands), std::end(kParallelCommands), std::string_view(argv[1])) ==
+            std::end(kParallelCommands))
+      throw ConfigError(fmt::format("flapsim {} runs on one rank, this job has {}: of the subcommands only "
+                                    "'flapsim cfd' runs on several (mpirun -np N flapsim cfd CASE.yaml)",
+                                    argv[1], ranks));
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (rank != 0) return e.get_exit_code();
     return app.exit(e);
   } catch (const InterruptedError& e) {
-    std::fprintf(stderr, "\nflapsim: %s\n", e.what());
-    return 130;  // the shell's code for a run stopped by SIGINT
+    return fail(130, "\nflapsim: %s\n", e.what());  // 130: the shell's code for a run stopped by SIGINT
   } catch (const Error& e) {
-    std::fprintf(stderr, "\nflapsim: error: %s\n", e.what());
-    return 1;
+    return fail(1, "\nflapsim: error: %s\n", e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nflapsim: internal error: %s\n", e.what());
-    return 2;
+    return fail(2, "\nflapsim: internal error: %s\n", e.what());
   }
   return 0;
 }

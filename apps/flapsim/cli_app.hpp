@@ -32,9 +32,29 @@ std::string cfd_tier_description(std::string_view name);
 /// Registers the CFD tier's subcommands in-process (cfd_tier_commands.cpp, linked by flapsim-cfd).
 void register_cfd_tier(CLI::App& app);
 
+/// What the executable linked with MPI (flapsim-cfd) tells the command line about the ranks of
+/// a parallel run (`mpirun -np N flapsim cfd ...`).
+struct ParallelRun {
+  int (*ranks)();
+  int (*rank)();
+  /// After an error: true when every rank raised one (an error of the case or of the run, which
+  /// all ranks compute alike), false when this rank failed alone, the others waiting in a
+  /// collective call that will not finish.
+  bool (*all_failed)();
+  /// Ends the whole job with the status (MPI_Abort); does not return.
+  void (*abort)(int status);
+};
+
+/// The subcommands that run on several ranks.
+inline constexpr std::string_view kParallelCommands[] = {"cfd"};
+
 /// Parses the command line and runs the chosen subcommand; returns the process's exit status.
 /// `register_linked_cfd_tier` is register_cfd_tier where the CFD tier is linked in, or null where
-/// its subcommands are handed to flapsim-cfd beside this executable.
-int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&));
+/// its subcommands are handed to flapsim-cfd beside this executable. `parallel` (flapsim-cfd):
+/// on several ranks only rank 0 prints an error, every rank returns its status when all failed
+/// alike, and a rank that failed alone prints its error with its rank and aborts the job (no
+/// rank is left waiting); a subcommand other than kParallelCommands is refused on several ranks.
+int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&),
+            const ParallelRun* parallel = nullptr);
 
 }  // namespace flapsim::cli

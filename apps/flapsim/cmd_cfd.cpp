@@ -9,6 +9,7 @@
 #include "cli_app.hpp"
 #include "cli_common.hpp"
 #include "flapsim/cfd/io/flow_run.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::cli {
@@ -43,7 +44,8 @@ void register_cfd(CLI::App& app) {
                    c.blocks.front().mesh.dimension(),
                    c.model.discretisation.time == cfd::fvm::TimeScheme::steady ? "steady" : "unsteady");
     }
-    const bool quiet = args->common.quiet;
+    // Rank 0 reports for a parallel run.
+    const bool quiet = args->common.quiet || !cfd::parallel::is_writer();
     const auto r = cfd::io::run_flow_case(c, dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
     }, {.restart = !args->restart.empty()});

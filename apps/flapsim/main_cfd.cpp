@@ -2,7 +2,22 @@
 // mesh, cfd, fsi and calibrate (cli_app.hpp).
 
 #include "cli_app.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
+
+namespace {
+
+namespace parallel = flapsim::cfd::parallel;
+
+// An error on a rank: every rank raised one when all of them reach this within 30 s (they
+// compute alike, so an error of the case or of the run reaches all of them at once; a rank that
+// writes files is seconds behind at most).
+bool all_failed() { return parallel::all_reached_within(30.0); }
+void abort_job(int status) { parallel::abort_job(status); }
+
+const flapsim::cli::ParallelRun kParallel{&parallel::world_size, &parallel::world_rank, &all_failed, &abort_job};
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  return flapsim::cli::run_app(argc, argv, &flapsim::cli::register_cfd_tier);
+  return flapsim::cli::run_app(argc, argv, &flapsim::cli::register_cfd_tier, &kParallel);
 }

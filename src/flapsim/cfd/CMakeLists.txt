@@ -12,6 +12,9 @@ find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI REQUIRED COMPONENTS CXX)
+# Partitions of parallel runs (no CMake config or .pc in Debian's libmetis-dev; 32-bit idx_t).
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
 enable_language(C)  # FindHDF5 try-compiles a C program
 find_package(HDF5 REQUIRED COMPONENTS C)  # restart files (io/checkpoint_file)
 
@@ -57,6 +60,9 @@ add_library(flapsim_cfd
   linear/multigrid.cpp
   linear/mpi_environment.cpp
   linear/hypre_amg.cpp
+  parallel/communicator.cpp
+  parallel/row_distribution.cpp
+  parallel/partition.cpp
   fvm/expression.cpp
   fvm/boundary_condition.cpp
   fvm/fv_geometry.cpp
@@ -78,7 +84,7 @@ find_package(muparser REQUIRED CONFIG)
 target_link_libraries(flapsim_cfd PRIVATE muparser::muparser)
 target_link_libraries(flapsim_cfd
   PUBLIC flapsim
-  PRIVATE flapsim_warnings ${GMSH_LIBRARY} ${CGNS_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_CXX HDF5::HDF5)
+  PRIVATE flapsim_warnings ${GMSH_LIBRARY} ${CGNS_LIBRARY} ${HYPRE_LIBRARY} ${METIS_LIBRARY} MPI::MPI_CXX HDF5::HDF5)
 target_include_directories(flapsim_cfd PRIVATE ${GMSH_INCLUDE_DIR} ${CGNS_INCLUDE_DIR}
-  ${HYPRE_INCLUDE_DIR})
+  ${HYPRE_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 target_compile_options(flapsim_cfd PRIVATE -fno-math-errno)

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "flapsim/cfd/mesh/motion.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
+#include "flapsim/cfd/parallel/row_distribution.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/stopwatch.hpp"
 
@@ -37,6 +39,7 @@ struct FlowSimulation::Impl {
   std::unique_ptr<overset::OversetGrid> grid;
   overset::Assembly assembly;
   std::unique_ptr<fvm::FlowSolver> solver;
+  std::optional<parallel::PartitionQuality> partition;  // a parallel run's
 };
 
 FlowSimulation::FlowSimulation(const FlowCase& c, const std::vector<std::string>& driven,
@@ -107,6 +110,24 @@ FlowSimulation::FlowSimulation(const FlowCase& c, const std::vector<std::string>
   for (std::size_t b = 0; b < n; ++b)
     if (case_.blocks[b].spec.immersed) immersed_blocks_.push_back(static_cast<int>(b));
   assemble(poses_, 0.0);
+  if (const int ranks = parallel::world_size(); ranks > 1) distribute(ranks);
+}
+
+// The cells of the union among the ranks, weighted by their work at the start time's assembly
+// (the partition stays fixed as the blocks move: the same one on every rank, in a run and its
+// restart), and the solver's linear solves distributed by it.
+void FlowSimulation::distribute(int ranks) {
+  Impl& im = *impl_;
+  const fvm::OversetCoupling* coupling = im.solver->overset().empty() ? nullptr : &im.solver->overset();
+  const std::vector<int> work = parallel::cell_work(mesh(), coupling);
+  const parallel::CellPartition partition = parallel::partition_cells(mesh(), coupling, work, ranks);
+  im.partition = parallel::partition_quality(mesh(), coupling, work, partition);
+  im.solver->set_distribution(
+      std::make_shared<const parallel::RowDistribution>(partition.part, ranks, parallel::world_rank()));
+}
+
+const parallel::PartitionQuality* FlowSimulation::partition() const {
+  return impl_->partition ? &*impl_->partition : nullptr;
 }
 
 FlowSimulation::~FlowSimulation() = default;

@@ -19,6 +19,7 @@
 #include "flapsim/cfd/flow_case.hpp"
 #include "flapsim/cfd/fvm/flow_solver.hpp"
 #include "flapsim/cfd/mesh/mesh_union.hpp"
+#include "flapsim/cfd/parallel/partition.hpp"
 
 namespace flapsim::cfd {
 
@@ -80,6 +81,9 @@ class FlowSimulation {
   /// Fringe cells of the current assembly whose host cell is itself a fringe cell (0 without
   /// overset): an overlap thinner than the cells, where receivers interpolate from receivers.
   long chained_donors() const;
+  /// The partition of the cells among the ranks of a parallel run (`mpirun -np N`: the linear
+  /// solves distributed, parallel/partition.hpp); null on one rank.
+  const parallel::PartitionQuality* partition() const;
   /// Bytes of the meshes, the overset grid and the assembly (without the solver's).
   std::size_t mesh_memory_bytes() const;
 
@@ -134,6 +138,7 @@ class FlowSimulation {
   std::vector<int> immersed_owner_;
   std::unique_ptr<Impl> impl_;
 
+  void distribute(int ranks);
   void place_blocks(double t, std::span<const BlockPose> poses);
   void put_blocks(const std::vector<std::vector<mesh::Vec3>>& points, const std::vector<mesh::RigidPose>& poses,
                   const std::vector<overset::OversetGrid::RigidPlacement>& placements);

@@ -8,7 +8,9 @@
 #include "flapsim/cfd/fvm/gradient.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/cfd/overset/stencil.hpp"
+#include "flapsim/cfd/parallel/row_distribution.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/stopwatch.hpp"
 
 namespace flapsim::cfd::fvm {
 
@@ -159,6 +161,27 @@ FlowSolver::Memory FlowSolver::memory() const {
   Memory m{geometry_, {w.grad_u[0], w.grad_u[1], w.grad_u[2]}, w.grad_p, w.grad_pc,
            w.relaxation_memory, w.iface_velocity_flux, w.pc, w.x};
   return m;
+}
+
+void FlowSolver::set_distribution(std::shared_ptr<const parallel::RowDistribution> rows) {
+  Work& w = *work_;
+  const bool distributed = rows != nullptr && rows->ranks() > 1;
+  if (rows != nullptr && rows->n_cells() != mesh_.n_cells())
+    throw ConfigError(fmt::format("flow solver: a distribution of {} cells for a mesh of {}", rows->n_cells(),
+                                  mesh_.n_cells()));
+  // The backends of a parallel run are others (hypre for every system).
+  w.momentum_solver = linear::make_linear_solver(model_.coupling.momentum_solver, distributed);
+  w.pressure_solver = linear::make_linear_solver(model_.coupling.pressure_solver, distributed);
+  for (auto* solver : {w.momentum_solver.get(), w.pressure_solver.get()}) {
+    solver->set_distribution(rows);
+    if (!coupling_.empty()) {
+      linear::RowStructure structure;
+      structure.status = coupling_.status;
+      structure.block_start.assign(coupling_.block_offsets.begin(), coupling_.block_offsets.end());
+      solver->set_row_structure(structure);
+    }
+  }
+  distribution_ = std::move(rows);
 }
 
 void FlowSolver::restart_linear_setup() {
@@ -808,7 +831,9 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
       w.pc_rhs = w.pc_rhs_base;
       add_non_orthogonal_flux(pin, loose);
     }
+    const auto t0 = SteadyClock::now();
     const linear::SolveStats pst = w.pressure_solver->solve(ap.matrix(), w.pc_rhs, w.pc);
+    linear_seconds_ += seconds_since(t0);
     report.pressure_iterations += pst.iterations;
     if (!pst.converged) ++report.linear_not_converged;
     if (!std::isfinite(pst.final_residual)) report.finite = false;
@@ -1057,7 +1082,9 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     report.momentum_residual[k] = norm > 0.0 ? w.residual.lpNorm<1>() / norm : 0.0;
     // A system already solved to round-off is left alone: a relative tolerance cannot be met there.
     if (w.residual.norm() <= 1e-13 * w.rhs[k].norm()) continue;
+    const auto t0 = SteadyClock::now();
     const linear::SolveStats st = w.momentum_solver->solve(a_mat, w.rhs[k], w.x);
+    linear_seconds_ += seconds_since(t0);
     report.momentum_iterations += st.iterations;
     if (!st.converged) ++report.linear_not_converged;
     if (!std::isfinite(st.final_residual) || !std::isfinite(report.momentum_residual[k]))

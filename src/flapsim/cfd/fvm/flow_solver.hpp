@@ -17,6 +17,10 @@
 #include "flapsim/cfd/fvm/fv_matrix.hpp"
 #include "flapsim/cfd/fvm/overset_coupling.hpp"
 
+namespace flapsim::cfd::parallel {
+class RowDistribution;
+}
+
 namespace flapsim::cfd::fvm {
 
 /// Residuals of the last outer iteration of a step (or of a steady solve).
@@ -134,6 +138,17 @@ class FlowSolver {
   std::size_t memory_bytes() const;
   std::string linear_solver_names() const;
 
+  /// Runs the linear solves of a parallel run with the rows distributed over the ranks
+  /// (parallel/row_distribution.hpp): the momentum and pressure backends become hypre's, each
+  /// rank solving its rows, and every rank keeps the whole fields (replicated data: each rank
+  /// assembles the whole system, the solutions are gathered). ConfigError for a linear solver
+  /// that runs on one rank only (the agglomeration multigrid) or a distribution of another mesh.
+  /// Null: serial again.
+  void set_distribution(std::shared_ptr<const parallel::RowDistribution> rows);
+  const parallel::RowDistribution* distribution() const { return distribution_.get(); }
+  /// Wall time spent in the linear solves (momentum and pressure) since construction [s].
+  double linear_solve_seconds() const { return linear_seconds_; }
+
  private:
   struct Work;
   IterationReport outer_iteration(FlowState& state, double dt, bool transient);
@@ -181,6 +196,8 @@ class FlowSolver {
   std::vector<Vec3> immersed_velocity_;
   void require_coupling() const;
   std::unique_ptr<Work> work_;
+  std::shared_ptr<const parallel::RowDistribution> distribution_;
+  double linear_seconds_ = 0.0;
   int auto_non_orthogonal_correctors_ = 0;  ///< used when the model leaves them automatic
 };
 

@@ -6,11 +6,18 @@ namespace flapsim::cfd::io {
 
 using mesh::Index;
 
-FlowFieldWriter::FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim) : dir_(dir), sim_(sim) {
+FlowFieldWriter::FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim, bool write_files)
+    : dir_(dir), sim_(sim), write_files_(write_files) {
+  if (!write_files_) return;
   for (const auto& b : sim.flow_case().blocks) pvd_.emplace_back(dir / fmt::format("{}.pvd", b.name));
 }
 
 void FlowFieldWriter::write(long index, double series_value) {
+  if (!write_files_) {
+    ++written_;
+    series_.emplace_back(index, series_value);
+    return;
+  }
   const fvm::FlowState& state = sim_.state();
   const auto grad = sim_.solver().velocity_gradient(state);
   const auto& cp = sim_.solver().overset();
@@ -43,7 +50,8 @@ std::string FlowFieldWriter::file_name(int block, long index) const {
 
 void FlowFieldWriter::resume(const std::vector<std::pair<long, double>>& series) {
   for (const auto& [index, value] : series) {
-    for (int b = 0; b < sim_.n_blocks(); ++b) pvd_[static_cast<std::size_t>(b)].add(value, file_name(b, index));
+    if (write_files_)
+      for (int b = 0; b < sim_.n_blocks(); ++b) pvd_[static_cast<std::size_t>(b)].add(value, file_name(b, index));
     ++written_;
     series_.emplace_back(index, value);
   }

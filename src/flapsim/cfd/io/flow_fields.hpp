@@ -13,7 +13,9 @@ namespace flapsim::cfd::io {
 class FlowFieldWriter {
  public:
   /// Writes an empty `<block>.pvd` per block into `dir` (fields go to `dir/fields/`).
-  FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim);
+  /// `write_files` false (the ranks of a parallel run other than the first): the series is kept
+  /// and nothing is written.
+  FlowFieldWriter(const std::filesystem::path& dir, const FlowSimulation& sim, bool write_files = true);
   /// Writes the current fields as `fields/<block>_<index>.vtu` and adds them to the series at
   /// `series_value` (the time; steady runs: the iteration, so that ParaView does not stack them).
   void write(long index, double series_value);
@@ -27,6 +29,7 @@ class FlowFieldWriter {
  private:
   std::filesystem::path dir_;
   const FlowSimulation& sim_;
+  bool write_files_;
   std::vector<PvdWriter> pvd_;
   long written_ = 0;
   std::vector<std::pair<long, double>> series_;

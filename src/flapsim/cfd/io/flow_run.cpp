@@ -13,6 +13,7 @@
 #include "flapsim/cfd/fvm/forces.hpp"
 #include "flapsim/cfd/io/flow_checkpoint.hpp"
 #include "flapsim/cfd/io/flow_fields.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/stopwatch.hpp"
 #include "flapsim/io/csv_recorder.hpp"
@@ -51,6 +52,22 @@ std::string residual_header(bool steady) {
          "motion_assembly_time[s],flow_time[s]\n";
 }
 
+// The partition of a parallel run for summary.json: its ranks, the cells and work of each, the
+// halo it implies and how the run is parallel.
+nlohmann::json parallel_summary(const parallel::PartitionQuality& q) {
+  nlohmann::json j;
+  j["ranks"] = q.cells.size();
+  j["cells_per_rank"] = q.cells;
+  j["work_per_rank"] = q.work;
+  j["halo_cells_per_rank"] = q.halo_cells;
+  j["halo_share"] = q.halo_share;
+  j["cut_faces"] = q.cut_faces;
+  j["work_imbalance"] = q.work_imbalance;
+  j["partitioner"] = "METIS k-way, cell graph of the union with the overset stencils";
+  j["decomposition"] = "replicated fields and assembly; linear solves distributed (hypre ParCSR)";
+  return j;
+}
+
 /// One flow run into its directory: the simulation, its files and the run's tallies.
 class FlowRun {
  public:
@@ -70,6 +87,9 @@ class FlowRun {
 
   FlowCase& c_;
   fs::path dir_;
+  // Whether this rank writes the files (rank 0 of a parallel run; the others compute the same
+  // fields and write nothing).
+  bool writer_ = parallel::is_writer();
   Clock::time_point wall_start_ = Clock::now();
   double wall_before_ = 0.0;  ///< wall time of the run before its restart
   FlowSimulation sim_;
@@ -91,7 +111,7 @@ class FlowRun {
 };
 
 FlowRun::FlowRun(FlowCase& c, const fs::path& dir, bool restart)
-    : c_(c), dir_(dir), sim_(c), fields_(dir, sim_), coefficients_(c.forces.reference_velocity > 0.0) {
+    : c_(c), dir_(dir), sim_(c), fields_(dir, sim_, writer_), coefficients_(c.forces.reference_velocity > 0.0) {
   const mesh::Mesh& m = sim_.mesh();
   const fvm::FlowSolver& solver = sim_.solver();
   summary_["case"] = c.file;
@@ -115,16 +135,21 @@ FlowRun::FlowRun(FlowCase& c, const fs::path& dir, bool restart)
   if (!sim_.immersed_blocks().empty()) summary_["immersed_faces"] = solver.immersed_faces().size();
   for (const auto& p : c.probes) probe_points_.push_back(p.position);
   max_chained_donors_ = sim_.chained_donors();
+  if (const parallel::PartitionQuality* q = sim_.partition()) summary_["parallel"] = parallel_summary(*q);
   if (!restart) {
-    residuals_ = open_csv(dir_ / "residuals.csv", residual_header(sim_.steady()), -1);
-    forces_ = open_csv(dir_ / "forces.csv", force_header(), -1);
+    if (writer_) {
+      residuals_ = open_csv(dir_ / "residuals.csv", residual_header(sim_.steady()), -1);
+      forces_ = open_csv(dir_ / "forces.csv", force_header(), -1);
+    }
     return;
   }
   if (sim_.steady()) throw ConfigError(fmt::format("{}: a steady run cannot be restarted", c.file));
   const CheckpointReader in(dir_ / kCheckpoint);
   resume_run_identity(in, c_.name, c_.time_step, fields_);  // before any file is cut back
-  residuals_ = open_csv(dir_ / "residuals.csv", residual_header(false), std::lround(in.number("run/residuals_bytes")));
-  forces_ = open_csv(dir_ / "forces.csv", force_header(), std::lround(in.number("run/forces_bytes")));
+  if (writer_) {
+    residuals_ = open_csv(dir_ / "residuals.csv", residual_header(false), std::lround(in.number("run/residuals_bytes")));
+    forces_ = open_csv(dir_ / "forces.csv", force_header(), std::lround(in.number("run/forces_bytes")));
+  }
   start_step_ = resume(in);
 }
 
@@ -227,6 +252,8 @@ nlohmann::json FlowRun::finish(const std::string& status, const fvm::IterationRe
     }
   }
   summary_["wall_time_s"] = wall_before_ + seconds_since(wall_start_);
+  summary_["time_linear_solve_s"] = sim_.solver().linear_solve_seconds();
+  if (!writer_) return summary_;
   std::ofstream out(dir_ / "summary.json");
   out << summary_.dump(2) << "\n";
   if (!out) throw IoError(fmt::format("{}: cannot write summary.json", dir_.string()));
@@ -236,6 +263,7 @@ nlohmann::json FlowRun::finish(const std::string& status, const fvm::IterationRe
 // The restart file: the simulation's restart data, and what the run needs to go on writing its
 // files as if it had not stopped (their lengths, the field series, the tallies).
 void FlowRun::write_checkpoint(long step) {
+  if (!writer_) return;
   residuals_.flush();
   forces_.flush();
   CheckpointWriter out(dir_ / kCheckpoint);
@@ -340,7 +368,9 @@ nlohmann::json FlowRun::run_unsteady(const FlowProgress& progress) {
         progress(fmt::format("step {:6d}  t = {:.6g} s  outer {:3d}  momentum {:.3e} {:.3e}  continuity {:.3e}",
                              step, state.time, report.outer_iterations, report.momentum_residual[0],
                              report.momentum_residual[1], report.continuity_residual));
-      if (const int sig = flapsim::io::interrupt_signal(); sig != 0 && step < n_steps) {
+      // Every rank stops at the same step (the signal may reach them at different ones).
+      if (const int sig = static_cast<int>(parallel::all_max(flapsim::io::interrupt_signal())); sig != 0 &&
+          step < n_steps) {
         if (c_.checkpoint_every == 0 || step % c_.checkpoint_every != 0) write_checkpoint(step);
         if (!(c_.output_every > 0 && step % c_.output_every == 0)) output(step);
         finish("interrupted", report);

@@ -14,6 +14,7 @@
 #include <mpi.h>
 
 #include "flapsim/cfd/linear/mpi_environment.hpp"
+#include "flapsim/cfd/parallel/row_distribution.hpp"
 #include "flapsim/cfd/linear/solve_start.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -86,17 +87,27 @@ struct HypreSolver::Impl {
   // The system as hypre holds it, for the pattern in row_start/column.
   HYPRE_IJMatrix matrix = nullptr;
   HYPRE_IJVector rhs = nullptr, solution = nullptr;
-  HYPRE_Solver amg = nullptr, krylov = nullptr;
+  HYPRE_Solver preconditioner = nullptr, krylov = nullptr;
+  Preconditioner preconditioner_type = Preconditioner::none;  // which Destroy it needs
   bool krylov_is_gmres = false;  // which Destroy krylov needs
   std::vector<int> row_start, column;
-  std::vector<HYPRE_BigInt> rows;  // 0 .. n-1: the row numbers SetValues/GetValues want
-  std::vector<HYPRE_Int> row_sizes, zeros;
+  // This rank's rows: their global numbers (the row distribution's; serially 0 .. n-1), their
+  // lengths and, in a parallel run, their cells, their columns in global numbers and the
+  // staging buffers of their values.
+  std::vector<HYPRE_BigInt> rows;
+  std::vector<HYPRE_Int> row_sizes;
+  std::vector<int> owned;
+  std::vector<HYPRE_BigInt> global_columns;
+  std::vector<double> values, local_b, local_x;
+  std::shared_ptr<const parallel::RowDistribution> distribution;
   Vector r, x0;
   int solves_on_setup = 0;  // solves since the last hierarchy was built (0: none built yet)
 
   ~Impl() {
     if (hypre_usable()) release();
   }
+
+  bool distributed() const { return distribution != nullptr && distribution->ranks() > 1; }
 
   void release() {
     if (krylov != nullptr) {
@@ -105,11 +116,16 @@ struct HypreSolver::Impl {
       else
         HYPRE_ParCSRBiCGSTABDestroy(krylov);
     }
-    if (amg != nullptr) HYPRE_BoomerAMGDestroy(amg);
+    if (preconditioner != nullptr) {
+      if (preconditioner_type == Preconditioner::ilu0)
+        HYPRE_ILUDestroy(preconditioner);
+      else
+        HYPRE_BoomerAMGDestroy(preconditioner);
+    }
     if (solution != nullptr) HYPRE_IJVectorDestroy(solution);
     if (rhs != nullptr) HYPRE_IJVectorDestroy(rhs);
     if (matrix != nullptr) HYPRE_IJMatrixDestroy(matrix);
-    krylov = amg = nullptr;
+    krylov = preconditioner = nullptr;
     solves_on_setup = 0;
     solution = rhs = nullptr;
     matrix = nullptr;
@@ -124,45 +140,106 @@ struct HypreSolver::Impl {
            std::equal(column.begin(), column.end(), a.innerIndexPtr());
   }
 
-  // New hypre objects for the pattern of A (sized exactly: one rank, no off-diagonal block).
+  // This rank's rows of A: all of them serially; in a parallel run the distribution's, with
+  // their columns renumbered to global rows. Returns the first and last global row.
+  std::pair<int, int> claim_rows(const CsrMatrix& a, std::vector<HYPRE_Int>& diagonal_sizes,
+                                 std::vector<HYPRE_Int>& off_diagonal_sizes) {
+    const int* start = a.outerIndexPtr();
+    if (!distributed()) {
+      const int n = static_cast<int>(a.rows());
+      rows.resize(static_cast<std::size_t>(n));
+      std::iota(rows.begin(), rows.end(), 0);
+      row_sizes.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) row_sizes[static_cast<std::size_t>(i)] = start[i + 1] - start[i];
+      diagonal_sizes = row_sizes;
+      off_diagonal_sizes.assign(static_cast<std::size_t>(n), 0);
+      return {0, n - 1};
+    }
+    const parallel::RowDistribution& d = *distribution;
+    if (d.n_cells() != a.rows())
+      throw Error(fmt::format("hypre solver: a row distribution of {} rows for a matrix of {}", d.n_cells(), a.rows()));
+    const auto span = d.owned_cells();
+    owned.assign(span.begin(), span.end());
+    const int lo = d.row_start()[static_cast<std::size_t>(d.rank())];
+    const int hi = d.row_start()[static_cast<std::size_t>(d.rank()) + 1] - 1;
+    const auto& global = d.global_of_cell();
+    rows.resize(owned.size());
+    row_sizes.resize(owned.size());
+    diagonal_sizes.assign(owned.size(), 0);
+    off_diagonal_sizes.assign(owned.size(), 0);
+    global_columns.clear();
+    for (std::size_t i = 0; i < owned.size(); ++i) {
+      const int c = owned[i];
+      rows[i] = lo + static_cast<int>(i);
+      row_sizes[i] = start[c + 1] - start[c];
+      for (int k = start[c]; k < start[c + 1]; ++k) {
+        const int g = global[static_cast<std::size_t>(a.innerIndexPtr()[k])];
+        global_columns.push_back(g);
+        ++(g >= lo && g <= hi ? diagonal_sizes[i] : off_diagonal_sizes[i]);
+      }
+    }
+    values.resize(global_columns.size());
+    local_b.resize(owned.size());
+    local_x.resize(owned.size());
+    return {lo, hi};
+  }
+
+  // New hypre objects for the pattern of A (sized exactly: the diagonal and off-diagonal
+  // blocks of this rank's rows).
   void create(const CsrMatrix& a, const LinearSolverSettings& settings) {
     release();
-    const int n = static_cast<int>(a.rows());
-    const int* start = a.outerIndexPtr();
-    rows.resize(static_cast<std::size_t>(n));
-    std::iota(rows.begin(), rows.end(), 0);
-    row_sizes.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) row_sizes[static_cast<std::size_t>(i)] = start[i + 1] - start[i];
-    zeros.assign(static_cast<std::size_t>(n), 0);
-    check(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &matrix), "IJMatrixCreate");
+    std::vector<HYPRE_Int> diagonal_sizes, off_diagonal_sizes;
+    const auto [lo, hi] = claim_rows(a, diagonal_sizes, off_diagonal_sizes);
+    check(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi, lo, hi, &matrix), "IJMatrixCreate");
     check(HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
-    check(HYPRE_IJMatrixSetDiagOffdSizes(matrix, row_sizes.data(), zeros.data()),
+    check(HYPRE_IJMatrixSetDiagOffdSizes(matrix, diagonal_sizes.data(), off_diagonal_sizes.data()),
           "IJMatrixSetDiagOffdSizes");
     for (HYPRE_IJVector* v : {&rhs, &solution}) {
-      check(HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, v), "IJVectorCreate");
+      check(HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi, v), "IJVectorCreate");
       check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "IJVectorSetObjectType");
     }
-    check(HYPRE_BoomerAMGCreate(&amg), "BoomerAMGCreate");
-    configure_boomeramg(amg);
     krylov_is_gmres = settings.method == Method::gmres;
+    preconditioner_type = settings.method == Method::amg ? Preconditioner::amg : settings.preconditioner;
+    if (preconditioner_type == Preconditioner::amg) {
+      check(HYPRE_BoomerAMGCreate(&preconditioner), "BoomerAMGCreate");
+      configure_boomeramg(preconditioner);
+    } else if (preconditioner_type == Preconditioner::ilu0) {
+      // Block-Jacobi across the ranks with ILU(0) on each rank's diagonal block (serially: ILU(0)).
+      check(HYPRE_ILUCreate(&preconditioner), "ILUCreate");
+      HYPRE_ILUSetType(preconditioner, 0);
+      HYPRE_ILUSetLevelOfFill(preconditioner, 0);
+      HYPRE_ILUSetLocalReordering(preconditioner, 0);  // the cells' order, as the serial ILU(0)
+      HYPRE_ILUSetMaxIter(preconditioner, 1);
+      HYPRE_ILUSetTol(preconditioner, 0.0);
+      HYPRE_ILUSetPrintLevel(preconditioner, 0);
+    }
     if (settings.method == Method::amg) {
       remember_pattern(a);
       return;
     }
-    // One V-cycle per preconditioner application.
-    HYPRE_BoomerAMGSetTol(amg, 0.0);
-    HYPRE_BoomerAMGSetMaxIter(amg, 1);
+    if (preconditioner_type == Preconditioner::amg) {
+      // One V-cycle per preconditioner application.
+      HYPRE_BoomerAMGSetTol(preconditioner, 0.0);
+      HYPRE_BoomerAMGSetMaxIter(preconditioner, 1);
+    }
+    HYPRE_PtrToParSolverFcn solve = nullptr, setup = nullptr;
+    switch (preconditioner_type) {
+      case Preconditioner::amg: solve = HYPRE_BoomerAMGSolve, setup = HYPRE_BoomerAMGSetup; break;
+      case Preconditioner::ilu0: solve = HYPRE_ILUSolve, setup = HYPRE_ILUSetup; break;
+      case Preconditioner::jacobi: solve = HYPRE_ParCSRDiagScale, setup = HYPRE_ParCSRDiagScaleSetup; break;
+      default: break;
+    }
     if (krylov_is_gmres) {
       check(HYPRE_ParCSRGMRESCreate(MPI_COMM_WORLD, &krylov), "ParCSRGMRESCreate");
       HYPRE_ParCSRGMRESSetKDim(krylov, settings.restart);
       HYPRE_ParCSRGMRESSetPrintLevel(krylov, 0);
       HYPRE_ParCSRGMRESSetLogging(krylov, 0);
-      HYPRE_ParCSRGMRESSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
+      if (solve != nullptr) HYPRE_ParCSRGMRESSetPrecond(krylov, solve, setup, preconditioner);
     } else {
       check(HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov), "ParCSRBiCGSTABCreate");
       HYPRE_ParCSRBiCGSTABSetPrintLevel(krylov, 0);
       HYPRE_ParCSRBiCGSTABSetLogging(krylov, 0);
-      HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
+      if (solve != nullptr) HYPRE_ParCSRBiCGSTABSetPrecond(krylov, solve, setup, preconditioner);
     }
     remember_pattern(a);
   }
@@ -173,20 +250,48 @@ struct HypreSolver::Impl {
     column.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
   }
 
-  // Values of A, b and x0 into the hypre objects. Initialize on an assembled IJ object reopens
-  // it for new values on the same pattern (HYPRE_IJ_mv.h), so nothing is reallocated.
+  // Values of this rank's rows of A, b and x0 into the hypre objects. Initialize on an
+  // assembled IJ object reopens it for new values on the same pattern (HYPRE_IJ_mv.h), so
+  // nothing is reallocated.
   void upload(const CsrMatrix& a, const Vector& b, const Vector& x) {
-    const int n = static_cast<int>(a.rows());
+    const int n = static_cast<int>(rows.size());
+    const double* b_values = b.data();
+    const double* x_values = x.data();
+    const double* a_values = a.valuePtr();
+    const HYPRE_BigInt* columns = a.innerIndexPtr();
+    if (distributed()) {
+      const int* start = a.outerIndexPtr();
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < owned.size(); ++i) {
+        const int c = owned[i];
+        for (int k = start[c]; k < start[c + 1]; ++k) values[j++] = a.valuePtr()[k];
+        local_b[i] = b[c];
+        local_x[i] = x[c];
+      }
+      b_values = local_b.data(), x_values = local_x.data(), a_values = values.data();
+      columns = global_columns.data();
+    }
     check(HYPRE_IJMatrixInitialize(matrix), "IJMatrixInitialize");
-    check(HYPRE_IJMatrixSetValues(matrix, n, row_sizes.data(), rows.data(), a.innerIndexPtr(),
-                                  a.valuePtr()),
+    check(HYPRE_IJMatrixSetValues(matrix, n, row_sizes.data(), rows.data(), columns, a_values),
           "IJMatrixSetValues");
     check(HYPRE_IJMatrixAssemble(matrix), "IJMatrixAssemble");
-    for (auto [v, values] : {std::pair{rhs, &b}, std::pair{solution, &x}}) {
+    for (auto [v, v_values] : {std::pair{rhs, b_values}, std::pair{solution, x_values}}) {
       check(HYPRE_IJVectorInitialize(v), "IJVectorInitialize");
-      check(HYPRE_IJVectorSetValues(v, n, rows.data(), values->data()), "IJVectorSetValues");
+      check(HYPRE_IJVectorSetValues(v, n, rows.data(), v_values), "IJVectorSetValues");
       check(HYPRE_IJVectorAssemble(v), "IJVectorAssemble");
     }
+  }
+
+  // The solution: this rank's rows straight into x (serial), or every rank's rows gathered
+  // into x on every rank.
+  void download(Vector& x) {
+    const int n = static_cast<int>(rows.size());
+    if (!distributed()) {
+      check(HYPRE_IJVectorGetValues(solution, n, rows.data(), x.data()), "IJVectorGetValues");
+      return;
+    }
+    check(HYPRE_IJVectorGetValues(solution, n, rows.data(), local_x.data()), "IJVectorGetValues");
+    distribution->gather(local_x, x);
   }
 };
 
@@ -195,12 +300,11 @@ HypreSolver::HypreSolver(const LinearSolverSettings& settings)
   const bool amg_alone =
       settings.method == Method::amg && (settings.preconditioner == Preconditioner::none ||
                                          settings.preconditioner == Preconditioner::amg);
-  const bool amg_preconditioned =
-      settings.method != Method::amg && settings.preconditioner == Preconditioner::amg;
-  if (!amg_alone && !amg_preconditioned)
+  const bool krylov = settings.method == Method::bicgstab || settings.method == Method::gmres;
+  if (!amg_alone && !(krylov && settings.preconditioner != Preconditioner::multigrid))
     throw ConfigError(
         fmt::format("hypre solver: method {} with preconditioner {} (amg takes none "
-                    "or amg; bicgstab and gmres take amg here)",
+                    "or amg; bicgstab and gmres take none, jacobi, ilu0 or amg here)",
                     to_string(settings.method), to_string(settings.preconditioner)));
   if (settings.method == Method::gmres && settings.restart < 1)
     throw ConfigError(
@@ -211,9 +315,20 @@ HypreSolver::~HypreSolver() = default;
 
 void HypreSolver::restart_setup() { impl_->solves_on_setup = 0; }
 
+void HypreSolver::set_distribution(std::shared_ptr<const parallel::RowDistribution> rows) {
+  if (rows == impl_->distribution) return;
+  if (hypre_usable()) impl_->release();  // the rows of the next solve are other ones
+  impl_->distribution = std::move(rows);
+}
+
 std::string HypreSolver::name() const {
   if (settings_.method == Method::amg) return "boomeramg";
-  return fmt::format("{}+boomeramg", to_string(settings_.method));
+  const Preconditioner p = settings_.preconditioner;
+  return fmt::format("{}+{}", to_string(settings_.method),
+                     p == Preconditioner::amg    ? "boomeramg"
+                     : p == Preconditioner::ilu0 ? "ilu0(hypre, block-Jacobi)"
+                     : p == Preconditioner::jacobi ? "jacobi(hypre)"
+                                                  : "none(hypre)");
 }
 
 SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x) {
@@ -236,9 +351,12 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
   ensure_mpi();
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  // Every rank would claim rows 0..n-1 of one distributed matrix: wrong answers, not an error.
-  if (ranks != 1)
-    throw Error(fmt::format("hypre solver: serial (one rank), started on {} MPI ranks", ranks));
+  // Without a distribution every rank would claim rows 0..n-1 of one distributed matrix: wrong
+  // answers, not an error.
+  const int distributed_over = m.distribution != nullptr ? m.distribution->ranks() : 1;
+  if (ranks != distributed_over)
+    throw Error(fmt::format("hypre solver: rows distributed over {} rank(s), started on {} MPI ranks",
+                            distributed_over, ranks));
   if (!m.same_pattern(a)) m.create(a, settings_);
   m.x0 = x;
   m.upload(a, b, x);
@@ -260,11 +378,11 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
   m.solves_on_setup = setup ? 1 : m.solves_on_setup + 1;
   if (settings_.method == Method::amg) {
     // BoomerAMG stops on ||r|| / ||b|| < tol (b != 0 here): tol = target / ||b||.
-    HYPRE_BoomerAMGSetTol(m.amg, start.target / b.norm());
-    HYPRE_BoomerAMGSetMaxIter(m.amg, max_iterations);
-    HYPRE_BoomerAMGSetup(m.amg, parcsr, par_b, par_x);  // setup_reuse is refused for AMG alone
-    HYPRE_BoomerAMGSolve(m.amg, parcsr, par_b, par_x);
-    HYPRE_BoomerAMGGetNumIterations(m.amg, &iterations);
+    HYPRE_BoomerAMGSetTol(m.preconditioner, start.target / b.norm());
+    HYPRE_BoomerAMGSetMaxIter(m.preconditioner, max_iterations);
+    HYPRE_BoomerAMGSetup(m.preconditioner, parcsr, par_b, par_x);  // setup_reuse is refused for AMG alone
+    HYPRE_BoomerAMGSolve(m.preconditioner, parcsr, par_b, par_x);
+    HYPRE_BoomerAMGGetNumIterations(m.preconditioner, &iterations);
   } else if (settings_.method == Method::gmres) {
     // hypre's Krylov methods stop on ||r|| <= max(a_tol, tol ||b||): tol 0, a_tol = target.
     HYPRE_ParCSRGMRESSetTol(m.krylov, 0.0);
@@ -282,9 +400,7 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
     HYPRE_ParCSRBiCGSTABGetNumIterations(m.krylov, &iterations);
   }
   HYPRE_ClearAllErrors();
-  check(HYPRE_IJVectorGetValues(m.solution, static_cast<HYPRE_Int>(b.size()), m.rows.data(),
-                                x.data()),
-        "IJVectorGetValues");
+  m.download(x);
   stats.iterations = iterations;
   stats.final_residual = residual_norm(a, b, x, m.r);
   if (!std::isfinite(stats.final_residual)) {

@@ -7,6 +7,7 @@
 #include "flapsim/cfd/linear/hypre_amg.hpp"
 #include "flapsim/cfd/linear/krylov.hpp"
 #include "flapsim/cfd/linear/multigrid.hpp"
+#include "flapsim/cfd/parallel/row_distribution.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::cfd::linear {
@@ -29,7 +30,12 @@ void check_multigrid_settings(const MultigridSettings& m) {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings) {
+void LinearSolver::set_distribution(std::shared_ptr<const parallel::RowDistribution> rows) {
+  if (rows != nullptr && rows->ranks() > 1)
+    throw ConfigError(fmt::format("linear solver {} runs on one rank, not on {}", name(), rows->ranks()));
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings, bool distributed) {
   if (!(settings.relative_tolerance >= 0.0) || !(settings.absolute_tolerance >= 0.0) ||
       !std::isfinite(settings.relative_tolerance) || !std::isfinite(settings.absolute_tolerance))
     throw ConfigError(
@@ -48,6 +54,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
   const bool multigrid =
       settings.method == Method::multigrid || settings.preconditioner == Preconditioner::multigrid;
   if (multigrid) check_multigrid_settings(settings.multigrid);
+  if (multigrid && distributed)
+    throw ConfigError("linear solver: the agglomeration multigrid runs on one rank (its parallel variant, "
+                      "Table 4.5, is not built); with several ranks use method bicgstab with preconditioner "
+                      "amg (hypre's BoomerAMG)");
   if (settings.method == Method::multigrid) {
     if (settings.preconditioner != Preconditioner::none &&
         settings.preconditioner != Preconditioner::multigrid)
@@ -57,7 +67,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
   }
   if (settings.method == Method::amg && settings.preconditioner == Preconditioner::multigrid)
     throw ConfigError("linear solver: method amg (BoomerAMG) cannot take the multigrid preconditioner");
-  if (settings.method == Method::amg || settings.preconditioner == Preconditioner::amg)
+  if (distributed || settings.method == Method::amg || settings.preconditioner == Preconditioner::amg)
     return std::make_unique<HypreSolver>(settings);
   return std::make_unique<KrylovSolver>(settings);
 }

@@ -11,6 +11,10 @@
 
 #include <Eigen/Sparse>
 
+namespace flapsim::cfd::parallel {
+class RowDistribution;
+}
+
 namespace flapsim::cfd::linear {
 
 /// Compressed sparse row matrix (Eigen's row-major storage is CSR: outerIndexPtr = row starts,
@@ -105,6 +109,11 @@ class LinearSolver {
   /// The rows' overset status and blocks, for a backend that coarsens by them (the agglomeration
   /// multigrid; the others ignore it). Holds for later solves until it is set again.
   virtual void set_row_structure(const RowStructure& /*rows*/) {}
+  /// This rank's rows in a parallel run (parallel/row_distribution.hpp): the systems passed to
+  /// solve() are then the whole system on every rank, equal on all, and each rank solves its
+  /// own rows. The serial backends (KrylovSolver, MultigridSolver) throw ConfigError for a
+  /// distribution over several ranks; null or one rank: serial again.
+  virtual void set_distribution(std::shared_ptr<const parallel::RowDistribution> rows);
 };
 
 /// The backend for the settings. Throws ConfigError for a combination that does not exist
@@ -115,7 +124,11 @@ class LinearSolver {
 /// (multigrid.hpp) for multigrid. Multigrid settings out of range (group_size below 2, sweeps
 /// below 0 or both 0, coarsest_rows below 1, max_levels below 1, a correction_factor outside
 /// (0, 2]) are a ConfigError too.
-std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
+///
+/// `distributed`: the backend of a parallel run, hypre for every Krylov method and
+/// preconditioner (block-Jacobi ILU(0) for ilu0); the agglomeration multigrid, serial, is then a
+/// ConfigError that names the alternative.
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings, bool distributed = false);
 
 /// Parses "bicgstab", "gmres", "amg", "multigrid" / "none", "jacobi", "ilu0", "amg",
 /// "multigrid" / "V", "W" / "gauss-seidel", "ilu0"; throws ConfigError naming `where` for anything

@@ -42,15 +42,6 @@ struct LeaksIgnored {
 #endif
 };
 
-// Environment variables set by mpirun/mpiexec (Open MPI, MPICH/Hydra) or by srun (PMI/PMIx):
-// with any of them the process is one rank of a launched job, not a singleton.
-bool launched_by_mpi_launcher() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "OMPI_UNIVERSE_SIZE", "PMIX_RANK", "PMI_RANK",
-                           "PMI_SIZE", "PMI_FD", "MPI_LOCALNRANKS"})
-    if (std::getenv(name) != nullptr) return true;
-  return false;
-}
-
 // The MCA defaults for a singleton: (name, value) pairs.
 constexpr const char* singleton_defaults[][2] = {
     // No orted daemon: Open MPI's singleton otherwise forks one (~0.15 s).
@@ -95,6 +86,15 @@ void finalise() {
 }
 
 }  // namespace
+
+// Environment variables set by mpirun/mpiexec (Open MPI, MPICH/Hydra) or by srun (PMI/PMIx):
+// with any of them the process is one rank of a launched job, not a singleton.
+bool launched_by_mpi_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "OMPI_UNIVERSE_SIZE", "PMIX_RANK", "PMI_RANK",
+                           "PMI_SIZE", "PMI_FD", "MPI_LOCALNRANKS"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
 
 void ensure_mpi() {
   static std::once_flag once;

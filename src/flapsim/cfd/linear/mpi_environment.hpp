@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// MPI and hypre start-up for serial use. hypre (hypre_amg.cpp) needs MPI initialised even on one
+/// MPI and hypre start-up. hypre (hypre_amg.cpp) needs MPI initialised even on one
 /// rank; flapsim runs as a plain executable, so nobody else initialises it.
 
 namespace flapsim::cfd::linear {
@@ -20,5 +20,10 @@ namespace flapsim::cfd::linear {
 /// the first call takes 55 ms and prints nothing. The variables are removed again after MPI_Init
 /// (child processes do not inherit them). Under a launcher nothing is changed.
 void ensure_mpi();
+
+/// Whether this process was started by an MPI launcher (mpirun/mpiexec, srun): the environment
+/// variables they set. Without one the process is a singleton, one rank, and need not start MPI
+/// to know it.
+bool launched_by_mpi_launcher();
 
 }  // namespace flapsim::cfd::linear

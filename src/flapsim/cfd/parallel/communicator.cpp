@@ -1,0 +1,103 @@
+#include "flapsim/cfd/parallel/communicator.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <numeric>
+#include <thread>
+
+#include <fmt/format.h>
+#include <mpi.h>
+
+#include "flapsim/cfd/linear/mpi_environment.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::cfd::parallel {
+
+namespace {
+
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) throw Error(fmt::format("MPI: {} failed (error {})", what, code));
+}
+
+// The communicator of all_reached_within(): created with the first call of any function here
+// (MPI_Comm_dup is collective, so every rank must make it at the same point: at start-up).
+MPI_Comm error_comm() {
+  static MPI_Comm comm = [] {
+    linear::ensure_mpi();
+    MPI_Comm c = MPI_COMM_NULL;
+    check(MPI_Comm_dup(MPI_COMM_WORLD, &c), "Comm_dup");
+    return c;
+  }();
+  return comm;
+}
+
+}  // namespace
+
+int world_size() {
+  if (!linear::launched_by_mpi_launcher()) return 1;  // a singleton: no MPI start-up to know it
+  error_comm();
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+int world_rank() {
+  if (!linear::launched_by_mpi_launcher()) return 0;
+  error_comm();
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+void all_gather(std::span<const double> mine, std::span<const int> counts, std::span<double> all) {
+  const int ranks = world_size();
+  if (static_cast<int>(counts.size()) != ranks)
+    throw Error(fmt::format("all_gather: {} counts for {} ranks", counts.size(), ranks));
+  std::vector<int> displacements(counts.size(), 0);
+  std::exclusive_scan(counts.begin(), counts.end(), displacements.begin(), 0);
+  if (static_cast<std::size_t>(displacements.back() + counts.back()) != all.size() ||
+      static_cast<int>(mine.size()) != counts[static_cast<std::size_t>(world_rank())])
+    throw Error("all_gather: the sizes of the parts do not add up");
+  if (ranks == 1) {
+    std::copy(mine.begin(), mine.end(), all.begin());
+    return;
+  }
+  check(MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
+                       displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD),
+        "Allgatherv");
+}
+
+double all_sum(double value) {
+  if (world_size() == 1) return value;
+  double sum = 0.0;
+  check(MPI_Allreduce(&value, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "Allreduce");
+  return sum;
+}
+
+long all_max(long value) {
+  if (world_size() == 1) return value;
+  long max = 0;
+  check(MPI_Allreduce(&value, &max, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD), "Allreduce");
+  return max;
+}
+
+bool all_reached_within(double seconds) {
+  if (world_size() == 1) return true;
+  MPI_Request request = MPI_REQUEST_NULL;
+  if (MPI_Ibarrier(error_comm(), &request) != MPI_SUCCESS) return false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int done = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+void abort_job(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();  // MPI_Abort does not return; this line keeps [[noreturn]] true if it did
+}
+
+}  // namespace flapsim::cfd::parallel
