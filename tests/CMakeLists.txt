@@ -63,6 +63,15 @@ flapsim_cfd_test_module(calibrate calibrate/test_qs_fit.cpp calibrate/test_calib
 target_link_libraries(flapsim_calibrate_tests PRIVATE flapsim_calibrate)
 # Linear solvers (own Krylov + ILU(0)/Jacobi, hypre BoomerAMG) against Eigen's sparse LU.
 flapsim_cfd_test_module(cfd_linear cfd/linear/test_linear_solvers.cpp cfd/linear/test_multigrid.cpp)
+# Parallel runs (issue 14): partitions on one rank; the halo exchange and the distributed linear
+# solvers under mpirun with two ranks (one ctest test: every rank runs every case).
+flapsim_cfd_test_module(cfd_parallel cfd/parallel/test_partition.cpp)
+add_executable(flapsim_cfd_two_ranks_tests cfd/parallel/test_two_ranks.cpp)
+target_link_libraries(flapsim_cfd_two_ranks_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)
+find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
+add_test(NAME cfd_parallel.two_ranks
+  COMMAND ${MPIEXEC_PROGRAM} --oversubscribe --allow-run-as-root -np 2 $<TARGET_FILE:flapsim_cfd_two_ranks_tests>)
+set_tests_properties(cfd_parallel.two_ranks PROPERTIES LABELS cfd_parallel PROCESSORS 2 TIMEOUT 120)
 # Flow solver against published benchmarks (Ghia et al. 1982, Schaefer & Turek 1996): the long runs.
 add_executable(flapsim_cfd_validation_tests validation/test_flow_validation.cpp)
 target_link_libraries(flapsim_cfd_validation_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)

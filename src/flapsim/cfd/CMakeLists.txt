@@ -60,9 +60,11 @@ add_library(flapsim_cfd
   linear/multigrid.cpp
   linear/mpi_environment.cpp
   linear/hypre_amg.cpp
+  linear/distributed_krylov.cpp
   parallel/communicator.cpp
   parallel/row_distribution.cpp
   parallel/partition.cpp
+  parallel/halo_exchange.cpp
   fvm/expression.cpp
   fvm/boundary_condition.cpp
   fvm/fv_geometry.cpp

@@ -106,10 +106,11 @@ linear::LinearSolverSettings parse_linear(const Node& n, linear::LinearSolverSet
     n.fail("preconditioner", "method multigrid is the multigrid itself: it takes no preconditioner");
   const bool multigrid =
       s.method == linear::Method::multigrid || s.preconditioner == linear::Preconditioner::multigrid;
-  if (multigrid && parallel::world_size() > 1)
-    n.fail(s.method == linear::Method::multigrid ? "method" : "preconditioner",
-           fmt::format("the agglomeration multigrid runs on one rank, this run has {}: use preconditioner amg "
-                       "(hypre's BoomerAMG, the default of parallel runs)", parallel::world_size()));
+  if (parallel::world_size() > 1 && (s.method == linear::Method::multigrid ||
+                                      (s.method == linear::Method::gmres && multigrid)))
+    n.fail("method", fmt::format("the agglomeration multigrid alone, or inside gmres, runs on one rank, this run has "
+                                 "{}: use method bicgstab with preconditioner multigrid (block-Jacobi over the "
+                                 "ranks) or amg", parallel::world_size()));
   if (n.has("multigrid")) {
     if (!multigrid) n.fail("multigrid", "applies to method multigrid or preconditioner multigrid only");
     s.multigrid = parse_multigrid(n.child("multigrid"), s.multigrid);
@@ -202,10 +203,6 @@ FlowCase load_flow_case(const std::string& file,
     root.fail("time", "missing: give time.scheme (steady, euler, bdf2) and for unsteady runs step and end");
   }
 
-  // A parallel run's default pressure solver: hypre's BoomerAMG inside BiCGStab, one hierarchy
-  // per two solves (the serial default before the agglomeration multigrid, which is serial).
-  if (parallel::world_size() > 1)
-    pvc.pressure_solver = {linear::Method::bicgstab, linear::Preconditioner::amg, 1e-3, 1e-30, 200, 30, 2, {}};
   if (auto s = root.optional_child("solver")) {
     pvc.max_outer_iterations = s->integer_or(
         "outer_iterations", disc.time == fvm::TimeScheme::steady ? 2000 : pvc.max_outer_iterations,

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "flapsim/cfd/linear/distributed_krylov.hpp"
 #include "flapsim/cfd/linear/hypre_amg.hpp"
 #include "flapsim/cfd/linear/krylov.hpp"
 #include "flapsim/cfd/linear/multigrid.hpp"
@@ -54,10 +55,16 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
   const bool multigrid =
       settings.method == Method::multigrid || settings.preconditioner == Preconditioner::multigrid;
   if (multigrid) check_multigrid_settings(settings.multigrid);
-  if (multigrid && distributed)
-    throw ConfigError("linear solver: the agglomeration multigrid runs on one rank (its parallel variant, "
-                      "Table 4.5, is not built); with several ranks use method bicgstab with preconditioner "
-                      "amg (hypre's BoomerAMG)");
+  if (distributed && settings.method == Method::multigrid)
+    throw ConfigError("linear solver: the agglomeration multigrid alone (method multigrid) runs on one rank; with "
+                      "several ranks use method bicgstab with preconditioner multigrid (block-Jacobi, coarsened "
+                      "within each rank) or amg (hypre's BoomerAMG)");
+  if (distributed && settings.method == Method::gmres && settings.preconditioner == Preconditioner::multigrid)
+    throw ConfigError("linear solver: gmres with the multigrid preconditioner runs on one rank; with several ranks "
+                      "use bicgstab with it");
+  // Several ranks: BiCGStab with a block-Jacobi preconditioner of the serial kinds, or hypre.
+  if (distributed && settings.method == Method::bicgstab && settings.preconditioner != Preconditioner::amg)
+    return std::make_unique<DistributedKrylovSolver>(settings);
   if (settings.method == Method::multigrid) {
     if (settings.preconditioner != Preconditioner::none &&
         settings.preconditioner != Preconditioner::multigrid)

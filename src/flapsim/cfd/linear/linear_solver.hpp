@@ -125,9 +125,10 @@ class LinearSolver {
 /// below 0 or both 0, coarsest_rows below 1, max_levels below 1, a correction_factor outside
 /// (0, 2]) are a ConfigError too.
 ///
-/// `distributed`: the backend of a parallel run, hypre for every Krylov method and
-/// preconditioner (block-Jacobi ILU(0) for ilu0); the agglomeration multigrid, serial, is then a
-/// ConfigError that names the alternative.
+/// `distributed`: the backend of a parallel run: DistributedKrylovSolver (distributed_krylov.hpp)
+/// for bicgstab with none/jacobi/ilu0/multigrid (block-Jacobi: the serial preconditioner on each
+/// rank's diagonal block), HypreSolver for amg and for gmres with none/jacobi/ilu0/amg; the
+/// multigrid alone and gmres with the multigrid are then a ConfigError naming the alternatives.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings, bool distributed = false);
 
 /// Parses "bicgstab", "gmres", "amg", "multigrid" / "none", "jacobi", "ilu0", "amg",

@@ -74,6 +74,13 @@ double all_sum(double value) {
   return sum;
 }
 
+void all_sum(std::span<double> values) {
+  if (world_size() == 1) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                      MPI_COMM_WORLD),
+        "Allreduce");
+}
+
 long all_max(long value) {
   if (world_size() == 1) return value;
   long max = 0;

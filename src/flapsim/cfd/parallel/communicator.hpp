@@ -20,6 +20,8 @@ inline bool is_writer() { return world_rank() == 0; }
 void all_gather(std::span<const double> mine, std::span<const int> counts, std::span<double> all);
 /// Sum and maximum over the ranks, on every rank.
 double all_sum(double value);
+/// Element-wise sums over the ranks, in place (one reduction for several values).
+void all_sum(std::span<double> values);
 long all_max(long value);
 
 /// Ends a run that failed on some ranks: waits up to `seconds` for every rank to reach this

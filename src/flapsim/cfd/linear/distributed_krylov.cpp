@@ -1,0 +1,287 @@
+#include "flapsim/cfd/linear/distributed_krylov.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "flapsim/cfd/linear/solve_start.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::cfd::linear {
+
+namespace {
+
+constexpr double epsilon = std::numeric_limits<double>::epsilon();
+
+// A CSR matrix from its arrays (rows sorted by column).
+CsrMatrix csr_from(int rows, int cols, const std::vector<int>& start, const std::vector<int>& column) {
+  CsrMatrix m(rows, cols);
+  m.resizeNonZeros(static_cast<Eigen::Index>(column.size()));
+  std::copy(start.begin(), start.end(), m.outerIndexPtr());
+  std::copy(column.begin(), column.end(), m.innerIndexPtr());
+  std::fill(m.valuePtr(), m.valuePtr() + column.size(), 0.0);
+  return m;
+}
+
+}  // namespace
+
+DistributedKrylovSolver::DistributedKrylovSolver(const LinearSolverSettings& settings) : settings_(settings) {
+  if (settings.method != Method::bicgstab)
+    throw ConfigError(fmt::format("distributed Krylov solver: method '{}' is not bicgstab", to_string(settings.method)));
+  if (settings.preconditioner == Preconditioner::amg)
+    throw ConfigError("distributed Krylov solver: the amg preconditioner is hypre's (use make_linear_solver)");
+  if (settings.preconditioner == Preconditioner::multigrid)
+    multigrid_ = std::make_unique<AgglomerationMultigrid>(settings.multigrid);
+}
+
+DistributedKrylovSolver::~DistributedKrylovSolver() = default;
+
+std::string DistributedKrylovSolver::name() const {
+  const std::string p = multigrid_ ? describe(settings_.multigrid) : std::string(to_string(settings_.preconditioner));
+  return fmt::format("bicgstab+block-Jacobi {}", p);
+}
+
+void DistributedKrylovSolver::restart_setup() {
+  if (multigrid_) multigrid_->reset();
+}
+
+void DistributedKrylovSolver::set_row_structure(const RowStructure& rows) {
+  structure_ = rows;
+  structure_stale_ = true;
+}
+
+void DistributedKrylovSolver::set_distribution(std::shared_ptr<const parallel::RowDistribution> rows) {
+  rows_ = std::move(rows);
+  pattern_start_.clear();  // analyse again at the next solve
+}
+
+void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
+  const parallel::RowDistribution& d = *rows_;
+  const auto owned = d.owned_cells();
+  const int nl = static_cast<int>(owned.size());
+  const int first = d.row_start()[static_cast<std::size_t>(d.rank())];
+  const auto& global = d.global_of_cell();
+  // Halo: the columns of this rank's rows that other ranks own.
+  std::vector<int> halo;
+  for (int c : owned)
+    for (int k = a.outerIndexPtr()[c]; k < a.outerIndexPtr()[c + 1]; ++k) {
+      const int j = a.innerIndexPtr()[k];
+      if (d.owner(j) != d.rank()) halo.push_back(j);
+    }
+  std::sort(halo.begin(), halo.end());
+  halo.erase(std::unique(halo.begin(), halo.end()), halo.end());
+  halo_ = std::make_unique<parallel::HaloExchange>(d, halo);
+  std::vector<int> halo_position(static_cast<std::size_t>(d.n_cells()), -1);
+  for (std::size_t i = 0; i < halo_->halo_cells().size(); ++i)
+    halo_position[static_cast<std::size_t>(halo_->halo_cells()[i])] = nl + static_cast<int>(i);
+  std::vector<int> l_start{0}, l_col, d_start{0}, d_col;
+  local_entry_.clear();
+  diagonal_entry_.clear();
+  std::vector<std::pair<int, int>> row;  // (local column, entry)
+  for (int c : owned) {
+    row.clear();
+    for (int k = a.outerIndexPtr()[c]; k < a.outerIndexPtr()[c + 1]; ++k) {
+      const int j = a.innerIndexPtr()[k];
+      row.emplace_back(d.owner(j) == d.rank() ? global[static_cast<std::size_t>(j)] - first
+                                              : halo_position[static_cast<std::size_t>(j)],
+                       k);
+    }
+    std::sort(row.begin(), row.end());
+    for (const auto& [col, k] : row) {
+      l_col.push_back(col);
+      local_entry_.push_back(k);
+      if (col < nl) {
+        d_col.push_back(col);
+        diagonal_entry_.push_back(k);
+      }
+    }
+    l_start.push_back(static_cast<int>(l_col.size()));
+    d_start.push_back(static_cast<int>(d_col.size()));
+  }
+  local_ = csr_from(nl, nl + halo_->n_halo(), l_start, l_col);
+  diagonal_ = csr_from(nl, nl, d_start, d_col);
+  pattern_start_.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.rows() + 1);
+  pattern_column_.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+  structure_stale_ = true;
+  for (Vector* v : {&b_, &x_, &r_, &r_hat_, &p_, &p_hat_, &v_, &s_hat_, &t_}) v->resize(nl);
+  with_halo_.resize(nl + halo_->n_halo());
+}
+
+void DistributedKrylovSolver::extract(const CsrMatrix& a) {
+  for (std::size_t i = 0; i < local_entry_.size(); ++i) local_.valuePtr()[i] = a.valuePtr()[local_entry_[i]];
+  for (std::size_t i = 0; i < diagonal_entry_.size(); ++i) diagonal_.valuePtr()[i] = a.valuePtr()[diagonal_entry_[i]];
+}
+
+bool DistributedKrylovSolver::setup_preconditioner() {
+  bool ok = true;
+  switch (settings_.preconditioner) {
+    case Preconditioner::jacobi:
+      inverse_diagonal_ = diagonal_.diagonal();
+      for (double& v : inverse_diagonal_) {
+        if (v == 0.0 || !std::isfinite(v)) ok = false;
+        v = 1.0 / v;
+      }
+      break;
+    case Preconditioner::ilu0:
+      ok = ilu_.compute(diagonal_).info() == Eigen::Success;
+      break;
+    case Preconditioner::multigrid:
+      if (structure_stale_) {
+        // The whole system's structure restricted to this rank's rows, which keep the cells'
+        // order: a block's cells stay contiguous.
+        RowStructure local;
+        const auto owned = rows_->owned_cells();
+        if (!structure_.status.empty())
+          for (int c : owned) local.status.push_back(structure_.status[static_cast<std::size_t>(c)]);
+        for (int start : structure_.block_start)
+          local.block_start.push_back(static_cast<int>(std::lower_bound(owned.begin(), owned.end(), start) - owned.begin()));
+        multigrid_->set_row_structure(local);
+        structure_stale_ = false;
+      }
+      ok = multigrid_->setup(diagonal_);
+      break;
+    case Preconditioner::none:
+    case Preconditioner::amg:
+      break;
+  }
+  // Every rank goes on or none: a rank that stopped alone would leave the others waiting.
+  return parallel::all_sum(ok ? 0.0 : 1.0) == 0.0;
+}
+
+void DistributedKrylovSolver::precondition(Eigen::Ref<const Vector> r, Eigen::Ref<Vector> z) {
+  switch (settings_.preconditioner) {
+    case Preconditioner::jacobi: z = inverse_diagonal_.cwiseProduct(r); return;
+    case Preconditioner::ilu0: ilu_.apply(r, z); return;
+    case Preconditioner::multigrid:
+      z.setZero();
+      multigrid_->cycle(r, z);
+      return;
+    case Preconditioner::none:
+    case Preconditioner::amg: z = r; return;
+  }
+}
+
+void DistributedKrylovSolver::multiply(const Vector& x, Vector& y) {
+  with_halo_.head(x.size()) = x;
+  halo_->exchange({with_halo_.data(), static_cast<std::size_t>(with_halo_.size())});
+  y.noalias() = local_ * with_halo_;
+}
+
+double DistributedKrylovSolver::dot(const Vector& u, const Vector& v) const { return parallel::all_sum(u.dot(v)); }
+
+SolveStats DistributedKrylovSolver::solve(const CsrMatrix& a, const Vector& b, Vector& x) {
+  if (rows_ == nullptr) throw Error("distributed Krylov solver: no row distribution set");
+  if (rows_->n_cells() != a.rows())
+    throw Error(fmt::format("distributed Krylov solver: {} rows distributed, a matrix of {}", rows_->n_cells(), a.rows()));
+  // The whole initial residual on every rank (the same everywhere): the target and the trivial
+  // cases exactly as the serial solvers have them.
+  const SolveStart start = start_solve(settings_, a, b, x, full_r_);
+  SolveStats stats = start.stats;
+  if (start.finished) return stats;
+  stats.final_residual = stats.initial_residual;
+  const bool same = static_cast<std::size_t>(a.rows()) + 1 == pattern_start_.size() &&
+                    static_cast<std::size_t>(a.nonZeros()) == pattern_column_.size() &&
+                    std::equal(pattern_start_.begin(), pattern_start_.end(), a.outerIndexPtr()) &&
+                    std::equal(pattern_column_.begin(), pattern_column_.end(), a.innerIndexPtr());
+  // The pattern test is local, the analysis collective: agree on it.
+  if (parallel::all_sum(same ? 0.0 : 1.0) != 0.0) analyse(a);
+  extract(a);
+  if (!setup_preconditioner()) return stats;
+  const auto owned = rows_->owned_cells();
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    b_[static_cast<Eigen::Index>(i)] = b[owned[i]];
+    x_[static_cast<Eigen::Index>(i)] = x[owned[i]];
+    r_[static_cast<Eigen::Index>(i)] = full_r_[owned[i]];
+  }
+  bicgstab(start.target, stats);
+  rows_->gather({x_.data(), static_cast<std::size_t>(x_.size())}, x);
+  // The claim is checked on the whole system, alike on every rank.
+  stats.final_residual = residual_norm(a, b, x, full_r_);
+  stats.converged = stats.final_residual <= start.target;
+  return stats;
+}
+
+// KrylovSolver::bicgstab (krylov.cpp) with the rank's rows, global inner products and the
+// halo exchanged before each product with A. r_ holds b - A x0 on entry.
+void DistributedKrylovSolver::bicgstab(double target, SolveStats& s) {
+  double r_norm = s.initial_residual;
+  double r_hat_norm = r_norm;
+  double rho = 1.0, alpha = 1.0, omega = 1.0;
+  bool restart = true;
+  bool failed = false;
+  auto confirmed = [&] {
+    multiply(x_, t_);
+    r_ = b_ - t_;
+    r_norm = std::sqrt(dot(r_, r_));
+    if (!std::isfinite(r_norm)) failed = true;
+    restart = true;
+    return r_norm <= target;
+  };
+  while (s.iterations < settings_.max_iterations && !failed) {
+    if (restart) {
+      r_hat_ = r_;
+      r_hat_norm = r_norm;
+      rho = r_norm * r_norm;
+      p_ = r_;
+    } else {
+      const double rho_new = dot(r_hat_, r_);
+      if (!std::isfinite(rho_new)) break;
+      if (std::abs(rho_new) <= epsilon * r_hat_norm * r_norm) {
+        restart = true;
+        continue;
+      }
+      const double beta = (rho_new / rho) * (alpha / omega);
+      p_ = r_ + beta * (p_ - omega * v_);
+      rho = rho_new;
+    }
+    const bool restarted = restart;
+    restart = false;
+    ++s.iterations;
+    precondition(p_, p_hat_);
+    multiply(p_hat_, v_);
+    const double r_hat_v = dot(r_hat_, v_);
+    if (!std::isfinite(r_hat_v) || r_hat_v == 0.0) {
+      if (restarted || !std::isfinite(r_hat_v)) break;
+      restart = true;
+      continue;
+    }
+    alpha = rho / r_hat_v;
+    if (!std::isfinite(alpha)) break;
+    r_.noalias() -= alpha * v_;
+    precondition(r_, s_hat_);
+    multiply(s_hat_, t_);
+    double sums[2] = {t_.squaredNorm(), t_.dot(r_)};
+    parallel::all_sum(sums);
+    const double tt = sums[0];
+    if (!std::isfinite(tt)) {
+      x_.noalias() += alpha * p_hat_;
+      break;
+    }
+    if (tt == 0.0) {
+      x_.noalias() += alpha * p_hat_;
+      r_norm = std::sqrt(dot(r_, r_));
+      if (r_norm <= target && confirmed()) return;
+      restart = true;
+      continue;
+    }
+    omega = sums[1] / tt;
+    if (!std::isfinite(omega)) {
+      x_.noalias() += alpha * p_hat_;
+      break;
+    }
+    x_.noalias() += alpha * p_hat_ + omega * s_hat_;
+    r_.noalias() -= omega * t_;
+    r_norm = std::sqrt(dot(r_, r_));
+    if (!std::isfinite(r_norm)) break;
+    if (r_norm <= target) {
+      if (confirmed()) return;
+      continue;
+    }
+    if (omega == 0.0) restart = true;
+  }
+}
+
+}  // namespace flapsim::cfd::linear
