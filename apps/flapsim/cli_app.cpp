@@ -107,8 +107,9 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&), 
   const auto fail = [&](int status, const char* format, const char* what) {
     const bool all = ranks == 1 || parallel->all_failed();
     if (rank == 0 || !all) {
-      if (ranks > 1 && !all) std::fprintf(stderr, "\nflapsim: rank %d of %d:", rank, ranks);
-      std::fprintf(stderr, format, what);
+      std::string message = fmt::format(fmt::runtime(format), what);
+      if (ranks > 1 && !all) message.replace(message.find("flapsim: "), 9, fmt::format("flapsim: rank {} of {}: ", rank, ranks));
+      std::fputs(message.c_str(), stderr);
       std::fflush(stderr);
     }
     if (!all) parallel->abort(status);
@@ -126,11 +127,11 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&), 
     if (rank != 0) return e.get_exit_code();
     return app.exit(e);
   } catch (const InterruptedError& e) {
-    return fail(130, "\nflapsim: %s\n", e.what());  // 130: the shell's code for a run stopped by SIGINT
+    return fail(130, "\nflapsim: {}\n", e.what());  // 130: the shell's code for a run stopped by SIGINT
   } catch (const Error& e) {
-    return fail(1, "\nflapsim: error: %s\n", e.what());
+    return fail(1, "\nflapsim: error: {}\n", e.what());
   } catch (const std::exception& e) {
-    return fail(2, "\nflapsim: internal error: %s\n", e.what());
+    return fail(2, "\nflapsim: internal error: {}\n", e.what());
   }
   return 0;
 }

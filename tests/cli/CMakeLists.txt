@@ -474,3 +474,51 @@ flapsim_cli_test(cfd_overlap_thinner_than_the_cells_warns_of_chained_donors 0
   --check "${JSON_CHECK} @TMP@/run/summary.json \"s['mesh_quality']['chained_donors'] > 100\""
   -- ${FLAPSIM} cfd ${CFD}/mav1_wing_steady_3d.yaml --out @TMP@/run --set blocks.wing.transition_width=0.4mm
      --set solver.outer_iterations=1 --set blocks.wing.generate.cells_per_chord=4)
+
+# Parallel runs (issue 14): mpirun -np 2 against one rank, and what goes wrong on several ranks.
+set(PARALLEL_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/parallel_test.sh)
+find_program(MPIRUN_PROGRAM NAMES mpirun REQUIRED)
+set(MPIRUN2 ${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 2)
+set(COARSE_MOVING_CYLINDER "--set=blocks.background.generate.cells=[48, 24]"
+  --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8
+  --set blocks.cylinder.generate.growth=1.2 --set blocks.cylinder.transition_width=0.1m --set time.step=0.25s)
+flapsim_cli_test(cfd_two_ranks_give_the_one_rank_fields_of_a_steady_cavity 0 [[^$]]
+  --stdout [[1 and 2 ranks agree]]
+  -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/cavity_re100.yaml @TMP@ 1e-6 "--set=blocks.cavity.generate.cells=[24, 24]")
+flapsim_cli_test(cfd_two_ranks_give_the_one_rank_forces_of_the_moving_overset_cylinder 0 [[^$]]
+  --stdout [[1 and 2 ranks agree]]
+  -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@ 1e-4 ${COARSE_MOVING_CYLINDER}
+     --set time.end=5s)
+flapsim_cli_test(cfd_two_ranks_with_hypre_give_the_one_rank_forces 0 [[^$]]
+  --stdout [[1 and 2 ranks agree]]
+  -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@ 1e-4 ${COARSE_MOVING_CYLINDER}
+     --set time.end=2.5s --set solver.pressure_solver.preconditioner=amg)
+flapsim_cli_test(cfd_more_ranks_than_cells_are_named 1 [[^flapsim: error: 3 ranks for 2 cells]]
+  --check [[test $(grep -c 'flapsim: error' @TMP@/.stderr) -eq 1]]
+  -- ${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 3 ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml
+     --out @TMP@/run "--set=blocks.cavity.generate.cells=[2, 1]")
+flapsim_cli_test(cfd_two_ranks_diverging_stop_with_one_message_and_keep_the_results 1
+  [[^flapsim: error: flow solver: the run diverged in step [0-9]+]]
+  --check [[test $(grep -c 'flapsim: error' @TMP@/.stderr) -eq 1 && grep -q '"status": "failed"' @TMP@/run/summary.json && test $(wc -l < @TMP@/run/residuals.csv) -gt 15]]
+  -- ${MPIRUN2} ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run -q "--set=blocks.background.generate.cells=[48, 24]"
+     --set blocks.cylinder.generate.n_around=32 --set blocks.cylinder.generate.n_radial=8
+     --set blocks.cylinder.generate.growth=1.2 --set time.step=0.25s --set time.end=10s)
+flapsim_cli_test(cfd_a_rank_failing_alone_ends_the_job_naming_its_rank nonzero
+  [[^flapsim: rank 0 of 2: error: .*residuals\.csv: cannot write]]
+  --pre "mkdir -p @TMP@/run/residuals.csv"
+  -- ${MPIRUN2} ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run -q ${COARSE_MOVING_CYLINDER}
+     --set time.end=100s)
+flapsim_cli_test(cfd_multigrid_alone_on_two_ranks_names_the_key_and_the_alternative 1
+  [[pressure_solver.*method.*runs on one rank.*preconditioner multigrid]]
+  -- ${MPIRUN2} ${FLAPSIM} cfd ${CFD}/moving_cylinder.yaml --out @TMP@/run -q ${COARSE_MOVING_CYLINDER}
+     --set solver.pressure_solver.method=multigrid)
+flapsim_cli_test(fsi_on_two_ranks_is_refused_naming_what_runs_in_parallel 1
+  [[^flapsim: error: flapsim fsi runs on one rank, this job has 2: .*flapsim cfd]]
+  -- ${MPIRUN2} ${FLAPSIM} fsi ${FSI}/passive_section_air.yaml --out @TMP@/run)
+set_tests_properties(cli.cfd_two_ranks_give_the_one_rank_fields_of_a_steady_cavity
+  cli.cfd_two_ranks_give_the_one_rank_forces_of_the_moving_overset_cylinder
+  cli.cfd_two_ranks_with_hypre_give_the_one_rank_forces cli.cfd_more_ranks_than_cells_are_named
+  cli.cfd_two_ranks_diverging_stop_with_one_message_and_keep_the_results
+  cli.cfd_a_rank_failing_alone_ends_the_job_naming_its_rank
+  cli.cfd_multigrid_alone_on_two_ranks_names_the_key_and_the_alternative
+  cli.fsi_on_two_ranks_is_refused_naming_what_runs_in_parallel PROPERTIES PROCESSORS 2)
