@@ -55,8 +55,8 @@ TEST(TwoRanks, GatherGivesEveryRankTheWholeVectorInCellOrder) {
 
 // The solution of a distributed solve against the serial KrylovSolver's (BiCGStab + ILU(0)), on a convection-
 // diffusion matrix (non-symmetric) or the singular Neumann Laplacian of a pressure correction.
-void expect_serial_solution(LinearSolverSettings settings, testing::Walls walls, double ux) {
-  const int nx = 24, ny = 24;
+void expect_serial_solution(LinearSolverSettings settings, testing::Walls walls, double ux, int nx = 24) {
+  const int ny = nx;
   const CsrMatrix a = testing::finite_volume_matrix(nx, ny, 1, walls, ux, 0.3 * ux);
   Vector b = Vector::LinSpaced(a.rows(), -1.0, 1.0);
   if (walls == testing::Walls::neumann) b.array() -= b.mean();  // a consistent right-hand side
@@ -94,8 +94,29 @@ TEST(TwoRanks, BlockJacobiIlu0BicgstabGivesTheSerialSolution) {
   expect_serial_solution(settings(Method::bicgstab, Preconditioner::ilu0), testing::Walls::dirichlet, 2.0);
 }
 
-TEST(TwoRanks, BlockJacobiMultigridBicgstabGivesTheSerialSolutionOfASingularSystem) {
-  expect_serial_solution(settings(Method::bicgstab, Preconditioner::multigrid), testing::Walls::neumann, 0.0);
+// 120 x 120: the two finest levels (14 400 and about 3 600 rows) are smoothed rank by rank with
+// exchanges, the coarser ones run alike on both ranks.
+TEST(TwoRanks, DistributedMultigridBicgstabGivesTheSerialSolutionOfASingularSystem) {
+  expect_serial_solution(settings(Method::bicgstab, Preconditioner::multigrid), testing::Walls::neumann, 0.0, 120);
+  expect_serial_solution(settings(Method::bicgstab, Preconditioner::multigrid), testing::Walls::outlet, 1.0, 120);
+}
+
+// The distributed cycles converge like the serial ones: the coarse operators couple the ranks.
+TEST(TwoRanks, DistributedMultigridTakesAboutTheSerialIterations) {
+  const int n = 120;
+  const CsrMatrix a = testing::finite_volume_matrix(n, n, 1, testing::Walls::outlet);
+  const Vector b = Vector::LinSpaced(a.rows(), -1.0, 1.0);
+  LinearSolverSettings s = settings(Method::bicgstab, Preconditioner::multigrid);
+  s.relative_tolerance = 1e-8;
+  KrylovSolver serial(s);
+  Vector x = Vector::Zero(a.rows());
+  const int serial_iterations = serial.solve(a, b, x).iterations;
+  auto distributed = make_linear_solver(s, true);
+  distributed->set_distribution(striped(n, n));
+  x.setZero();
+  const SolveStats st = distributed->solve(a, b, x);
+  EXPECT_TRUE(st.converged);
+  EXPECT_LE(st.iterations, serial_iterations + 3) << serial_iterations;
 }
 
 TEST(TwoRanks, JacobiAndUnpreconditionedBicgstabGiveTheSerialSolution) {

@@ -41,7 +41,8 @@ DistributedKrylovSolver::~DistributedKrylovSolver() = default;
 
 std::string DistributedKrylovSolver::name() const {
   const std::string p = multigrid_ ? describe(settings_.multigrid) : std::string(to_string(settings_.preconditioner));
-  return fmt::format("bicgstab+block-Jacobi {}", p);
+  return multigrid_ ? fmt::format("bicgstab+{} over {} ranks", p, rows_ ? rows_->ranks() : 1)
+                    : fmt::format("bicgstab+block-Jacobi {}", p);
 }
 
 void DistributedKrylovSolver::restart_setup() {
@@ -103,6 +104,28 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
   }
   local_ = csr_from(nl, nl + halo_->n_halo(), l_start, l_col);
   diagonal_ = csr_from(nl, nl, d_start, d_col);
+  if (multigrid_) {
+    // The whole system in the global numbering (rank after rank) for the multigrid, whose
+    // hierarchy every rank builds alike.
+    const auto& cell_of = d.cell_of_global();
+    std::vector<int> g_start{0}, g_col;
+    global_entry_.clear();
+    for (int g = 0; g < d.n_cells(); ++g) {
+      const int c = cell_of[static_cast<std::size_t>(g)];
+      row.clear();
+      for (int k = a.outerIndexPtr()[c]; k < a.outerIndexPtr()[c + 1]; ++k)
+        row.emplace_back(global[static_cast<std::size_t>(a.innerIndexPtr()[k])], k);
+      std::sort(row.begin(), row.end());
+      for (const auto& [col, k] : row) {
+        g_col.push_back(col);
+        global_entry_.push_back(k);
+      }
+      g_start.push_back(static_cast<int>(g_col.size()));
+    }
+    global_ = csr_from(d.n_cells(), d.n_cells(), g_start, g_col);
+    full_b_.setZero(d.n_cells());
+    full_x_.setZero(d.n_cells());
+  }
   pattern_start_.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.rows() + 1);
   pattern_column_.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
   structure_stale_ = true;
@@ -111,6 +134,7 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
 }
 
 void DistributedKrylovSolver::extract(const CsrMatrix& a) {
+  for (std::size_t i = 0; i < global_entry_.size(); ++i) global_.valuePtr()[i] = a.valuePtr()[global_entry_[i]];
   for (std::size_t i = 0; i < local_entry_.size(); ++i) local_.valuePtr()[i] = a.valuePtr()[local_entry_[i]];
   for (std::size_t i = 0; i < diagonal_entry_.size(); ++i) diagonal_.valuePtr()[i] = a.valuePtr()[diagonal_entry_[i]];
 }
@@ -128,21 +152,36 @@ bool DistributedKrylovSolver::setup_preconditioner() {
     case Preconditioner::ilu0:
       ok = ilu_.compute(diagonal_).info() == Eigen::Success;
       break;
-    case Preconditioner::multigrid:
+    case Preconditioner::multigrid: {
+      const parallel::RowDistribution& d = *rows_;
       if (structure_stale_) {
-        // The whole system's structure restricted to this rank's rows, which keep the cells'
-        // order: a block's cells stay contiguous.
-        RowStructure local;
-        const auto owned = rows_->owned_cells();
+        // The structure in the global numbering, each block cut where the ranks' rows meet
+        // (blocks of the global rows: rank r's cells of block b, rank after rank), so that no
+        // agglomerate straddles two ranks.
+        RowStructure global;
+        const auto& cell_of = d.cell_of_global();
         if (!structure_.status.empty())
-          for (int c : owned) local.status.push_back(structure_.status[static_cast<std::size_t>(c)]);
-        for (int start : structure_.block_start)
-          local.block_start.push_back(static_cast<int>(std::lower_bound(owned.begin(), owned.end(), start) - owned.begin()));
-        multigrid_->set_row_structure(local);
+          for (int g = 0; g < d.n_cells(); ++g)
+            global.status.push_back(structure_.status[static_cast<std::size_t>(cell_of[static_cast<std::size_t>(g)])]);
+        const std::vector<int> blocks =
+            structure_.block_start.empty() ? std::vector<int>{0, d.n_cells()} : structure_.block_start;
+        const std::size_t n_blocks = blocks.size() - 1;
+        std::vector<int> count(static_cast<std::size_t>(d.ranks()) * n_blocks, 0);
+        for (std::size_t b = 0; b < n_blocks; ++b)
+          for (int c = blocks[b]; c < blocks[b + 1]; ++c) ++count[static_cast<std::size_t>(d.owner(c)) * n_blocks + b];
+        global.block_start.push_back(0);
+        for (int v : count) global.block_start.push_back(global.block_start.back() + v);
+        multigrid_->set_row_structure(global);
+        multigrid_->set_distribution(d.row_start(), d.rank());
         structure_stale_ = false;
       }
-      ok = multigrid_->setup(diagonal_);
+      try {
+        ok = multigrid_->setup(global_);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(fmt::format("distributed multigrid: {}", e.what()));
+      }
       break;
+    }
     case Preconditioner::none:
     case Preconditioner::amg:
       break;
@@ -155,10 +194,14 @@ void DistributedKrylovSolver::precondition(Eigen::Ref<const Vector> r, Eigen::Re
   switch (settings_.preconditioner) {
     case Preconditioner::jacobi: z = inverse_diagonal_.cwiseProduct(r); return;
     case Preconditioner::ilu0: ilu_.apply(r, z); return;
-    case Preconditioner::multigrid:
-      z.setZero();
-      multigrid_->cycle(r, z);
+    case Preconditioner::multigrid: {
+      const int lo = rows_->row_start()[static_cast<std::size_t>(rows_->rank())];
+      full_b_.segment(lo, r.size()) = r;
+      full_x_.setZero();
+      multigrid_->cycle(full_b_, full_x_);
+      z = full_x_.segment(lo, r.size());
       return;
+    }
     case Preconditioner::none:
     case Preconditioner::amg: z = r; return;
   }

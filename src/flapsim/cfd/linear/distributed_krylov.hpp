@@ -4,8 +4,11 @@
 /// own rows (owned cells) and the values of its halo (halo_exchange.hpp), the products with A
 /// exchange the halo, the inner products are summed over the ranks, and the preconditioner is
 /// that of the serial KrylovSolver applied to the rank's diagonal block (block-Jacobi): ILU(0),
-/// Jacobi, or the agglomeration multigrid coarsening within the rank's cells (the parallel
-/// variant of Table 4.5, without coarse couplings between ranks).
+/// Jacobi; or, not block by block, the agglomeration multigrid in its parallel form: agglomerates
+/// within each rank's cells (the parallel variant of Table 4.5), coarse operators coupling the
+/// ranks, hybrid Gauss-Seidel with exchanges on the fine levels (AgglomerationMultigrid::
+/// set_distribution()). Block-Jacobi multigrid, without coarse couplings between the ranks, took
+/// 35 pressure iterations where one rank takes 7 (a 242 k-cell overset cylinder, 2 ranks).
 #include <memory>
 #include <string>
 
@@ -16,7 +19,8 @@
 
 namespace flapsim::cfd::linear {
 
-/// Method::bicgstab with Preconditioner none, jacobi, ilu0 or multigrid, on the rows of a
+/// Method::bicgstab with Preconditioner none, jacobi, ilu0 or multigrid (Gauss-Seidel smoother),
+/// on the rows of a
 /// distribution (set_distribution(), before the first solve). solve() takes the whole system, the
 /// same on every rank (the flow solver's replicated fields), and returns the whole solution on
 /// every rank; the stopping rule is LinearSolverSettings', with the global norms.
@@ -54,6 +58,9 @@ class DistributedKrylovSolver final : public LinearSolver {
   CsrMatrix local_;     // owned rows x (owned | halo) columns
   CsrMatrix diagonal_;  // owned rows x owned columns
   std::vector<int> local_entry_, diagonal_entry_;  // index into the whole matrix's values
+  CsrMatrix global_;  // multigrid: the whole system in the global numbering
+  std::vector<int> global_entry_;
+  Vector full_b_, full_x_;
   Ilu0 ilu_;
   std::unique_ptr<AgglomerationMultigrid> multigrid_;
   bool structure_stale_ = true;

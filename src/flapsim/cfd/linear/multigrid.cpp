@@ -8,6 +8,7 @@
 
 #include "flapsim/cfd/linear/agglomeration.hpp"
 #include "flapsim/cfd/linear/solve_start.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
 
 namespace flapsim::cfd::linear {
 
@@ -84,6 +85,18 @@ void AgglomerationMultigrid::set_row_structure(const RowStructure& rows) {
   stale_ = true;
 }
 
+void AgglomerationMultigrid::set_distribution(std::vector<int> row_start, int rank, int replicated_rows) {
+  if (row_start == row_start_ && rank == rank_ && replicated_rows == replicated_rows_) return;
+  row_start_ = std::move(row_start);
+  rank_ = rank;
+  replicated_rows_ = replicated_rows;
+  stale_ = true;
+}
+
+void AgglomerationMultigrid::exchange(int level, Eigen::Ref<Vector> v) const {
+  parallel::all_gather_in_place({v.data(), static_cast<std::size_t>(v.size())}, levels_[level].rank_start);
+}
+
 int AgglomerationMultigrid::rows(int level) const {
   return static_cast<int>(matrix(level).rows());
 }
@@ -113,6 +126,35 @@ void AgglomerationMultigrid::build_hierarchy(const CsrMatrix& a) {
     galerkin(levels() - 2, matrix(levels() - 2));  // the next agglomeration looks at the values
     fine = &levels_.back().a;
     structure = std::move(agg.coarse);
+  }
+  first_replicated_ = 0;
+  if (!row_start_.empty()) {
+    // Each rank's rows on every level: agglomerates stay within a rank and coarse rows are
+    // numbered block after block, so a rank's coarse rows follow its fine rows' order.
+    if (row_start_.back() != n) throw std::invalid_argument("multigrid: the ranks' rows do not cover the system");
+    levels_[0].rank_start = row_start_;
+    for (int l = 0; l + 1 < levels(); ++l) {
+      const auto& fine_start = levels_[l].rank_start;
+      const auto& coarse_of = levels_[l].coarse_of;
+      std::vector<int> next(fine_start.size(), static_cast<int>(levels_[l + 1].a.rows()));
+      for (std::size_t r = 0; r + 1 < fine_start.size(); ++r)  // the rank's lowest coarse row
+        for (int i = fine_start[r]; i < fine_start[r + 1]; ++i)
+          next[r] = std::min(next[r], coarse_of[static_cast<std::size_t>(i)]);
+      for (std::size_t r = fine_start.size() - 1; r-- > 0;)  // a rank without rows starts where the next does
+        if (fine_start[r] == fine_start[r + 1]) next[r] = next[r + 1];
+      for (std::size_t r = 0; r + 1 < fine_start.size(); ++r)
+        for (int i = fine_start[r]; i < fine_start[r + 1]; ++i)
+          if (coarse_of[static_cast<std::size_t>(i)] < next[r] || coarse_of[static_cast<std::size_t>(i)] >= next[r + 1])
+            throw std::logic_error("multigrid: an agglomerate straddles two ranks (blocks must not)");
+      levels_[l + 1].rank_start = std::move(next);
+    }
+    // The first level small enough to run alike on every rank; the coarsest always does.
+    first_replicated_ = levels() - 1;
+    for (int l = 0; l < levels(); ++l)
+      if ((l == 0 ? a.rows() : levels_[l].a.rows()) <= replicated_rows_) {
+        first_replicated_ = l;
+        break;
+      }
   }
   for (int l = 0; l < levels(); ++l) {
     Level& lv = levels_[l];
@@ -191,6 +233,8 @@ bool AgglomerationMultigrid::scale_interpolation_rows(const CsrMatrix& a) {
 
 bool AgglomerationMultigrid::setup(const CsrMatrix& a) {
   if (a.rows() != a.cols()) throw std::invalid_argument("multigrid: the matrix is not square");
+  if (!row_start_.empty() && settings_.smoother == Smoother::ilu0)
+    throw std::invalid_argument("multigrid: the ILU(0) smoother runs on one rank (use gauss-seidel)");
   if (!a.isCompressed()) throw std::invalid_argument("multigrid: the matrix is not compressed");
   const bool same_pattern =
       !stale_ && static_cast<Eigen::Index>(pattern_start_.size()) == a.rows() + 1 &&
@@ -218,10 +262,13 @@ void AgglomerationMultigrid::smooth(int level, Eigen::Ref<const Vector> b, Eigen
                                     int sweeps, bool forward) {
   Level& lv = levels_[level];
   const CsrMatrix& a = matrix(level);
-  const int n = static_cast<int>(a.rows());
   const int* start = a.outerIndexPtr();
   const int* col = a.innerIndexPtr();
   const double* val = a.valuePtr();
+  // This rank's rows (distributed), each sweep followed by the exchange; all rows otherwise.
+  const bool own = split(level);
+  const int lo = own ? lv.rank_start[static_cast<std::size_t>(rank_)] : 0;
+  const int n = own ? lv.rank_start[static_cast<std::size_t>(rank_) + 1] - lo : static_cast<int>(a.rows());
   for (int s = 0; s < sweeps; ++s) {
     if (settings_.smoother == Smoother::ilu0 && level + 1 < levels()) {
       lv.r = b;
@@ -232,11 +279,12 @@ void AgglomerationMultigrid::smooth(int level, Eigen::Ref<const Vector> b, Eigen
     }
     // Gauss-Seidel: a_ii x_i = b_i - sum_j a_ij x_j with the newest x_j.
     for (int t = 0; t < n; ++t) {
-      const int i = forward ? t : n - 1 - t;
+      const int i = lo + (forward ? t : n - 1 - t);
       double sum = b[i];
       for (int k = start[i]; k < start[i + 1]; ++k) sum -= val[k] * x[col[k]];
       x[i] += sum * lv.inverse_diagonal[i];  // the diagonal term was subtracted with the rest
     }
+    if (own) exchange(level, x);
   }
 }
 
@@ -253,25 +301,36 @@ void AgglomerationMultigrid::cycle_at(int level, Eigen::Ref<const Vector> b, Eig
   Level& lv = levels_[level];
   Level& next = levels_[level + 1];
   smooth(level, b, x, settings_.pre_sweeps, true);
-  lv.r = b;
-  lv.r.noalias() -= matrix(level) * x;
+  // Distributed: this rank's rows only (its agglomerates hold exactly its rows).
+  const bool own = split(level);
+  const int lo = own ? lv.rank_start[static_cast<std::size_t>(rank_)] : 0;
+  const int hi = own ? lv.rank_start[static_cast<std::size_t>(rank_) + 1] : static_cast<int>(x.size());
+  const CsrMatrix& a = matrix(level);
   next.b.setZero();
-  for (Eigen::Index i = 0; i < lv.r.size(); ++i) next.b[lv.coarse_of[i]] += lv.r[i];
+  for (int i = lo; i < hi; ++i) {
+    double r = b[i];
+    for (int k = a.outerIndexPtr()[i]; k < a.outerIndexPtr()[i + 1]; ++k) r -= a.valuePtr()[k] * x[a.innerIndexPtr()[k]];
+    next.b[lv.coarse_of[static_cast<std::size_t>(i)]] += r;
+  }
+  if (own && !split(level + 1)) exchange(level + 1, next.b);  // the levels below run on every rank alike
   next.x.setZero();
   const int visits = settings_.cycle == Cycle::w && level + 2 < levels() ? 2 : 1;
   for (int v = 0; v < visits; ++v) cycle_at(level + 1, next.b, next.x);
   const double alpha = settings_.correction_factor;
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += alpha * next.x[lv.coarse_of[i]];
+  for (int i = lo; i < hi; ++i) x[i] += alpha * next.x[lv.coarse_of[static_cast<std::size_t>(i)]];
+  if (own) exchange(level, x);
   smooth(level, b, x, settings_.post_sweeps, false);
 }
 
 void AgglomerationMultigrid::cycle(Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x) {
   if (levels_.empty() || a0_ == nullptr) throw std::logic_error("multigrid: cycle() before setup()");
-  if (!scaled_rows_) {
+  const bool gather = !row_start_.empty() && !split(0);  // a distributed system run alike: b whole
+  if (!scaled_rows_ && !gather) {
     cycle_at(0, b, x);
     return;
   }
-  scaled_b_ = row_scale_.cwiseProduct(b);
+  scaled_b_ = scaled_rows_ ? Vector(row_scale_.cwiseProduct(b)) : Vector(b);
+  if (gather) exchange(0, scaled_b_);
   cycle_at(0, scaled_b_, x);
 }
 

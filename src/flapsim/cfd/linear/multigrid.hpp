@@ -44,6 +44,19 @@ class AgglomerationMultigrid {
   /// One cycle for A x = b from the guess in x (x is updated in place).
   void cycle(Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x);
 
+  /// Distributed cycles, for a parallel run (DistributedKrylovSolver): the rows are numbered rank
+  /// after rank, `row_start` (size ranks + 1) the first row of each, and the row structure's
+  /// blocks do not straddle two ranks, so that the agglomerates stay within a rank (the parallel
+  /// variant of Table 4.5) and every coarse level's rows are rank after rank too. The hierarchy
+  /// and its coarse operators are the same on every rank (each has the whole matrix); in a cycle
+  /// each rank smooths (Gauss-Seidel on its rows with its neighbours' values of the last
+  /// exchange: hybrid Gauss-Seidel, as hypre's), restricts and prolongates its own rows, and the
+  /// ranks exchange a level's values after each change; levels of at most `replicated_rows` rows
+  /// run alike on every rank, without exchanges. b then needs only this rank's rows, and x comes
+  /// back complete on every rank. Empty row_start: serial. The ILU(0) smoother is serial only
+  /// (setup() throws std::invalid_argument).
+  void set_distribution(std::vector<int> row_start, int rank, int replicated_rows = 2000);
+
   /// Levels in the hierarchy (1: A is solved directly); rows of a level.
   int levels() const { return static_cast<int>(levels_.size()); }
   int rows(int level) const;
@@ -62,6 +75,7 @@ class AgglomerationMultigrid {
     std::vector<int> diagonal;   // position of a_ii
     Vector inverse_diagonal, x, b, r;
     Ilu0 ilu;
+    std::vector<int> rank_start;  // distributed: each rank's first row (size ranks + 1)
   };
   const CsrMatrix& matrix(int level) const { return level == 0 ? *a0_ : levels_[level].a; }
   void build_hierarchy(const CsrMatrix& a);
@@ -70,6 +84,10 @@ class AgglomerationMultigrid {
   bool prepare_level(int level);
   void smooth(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x, int sweeps, bool forward);
   void cycle_at(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x);
+  /// Distributed: whether `level` is smoothed rank by rank, this rank's rows of it, and the
+  /// exchange that gives every rank every rank's values of a level's vector.
+  bool split(int level) const { return !row_start_.empty() && level < first_replicated_; }
+  void exchange(int level, Eigen::Ref<Vector> v) const;
 
   /// Row scales for the interpolation rows (1 elsewhere); false when none differs from 1.
   bool scale_interpolation_rows(const CsrMatrix& a);
@@ -90,6 +108,11 @@ class AgglomerationMultigrid {
   std::vector<Level> levels_;
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> coarsest_;
   bool coarsest_direct_ = true;
+  std::vector<int> row_start_;  // distributed: level 0's rank ranges
+  int rank_ = 0;
+  int replicated_rows_ = 2000;
+  int first_replicated_ = 0;  // the first level every rank runs alike
+  Vector full_b_;             // a replicated finest level's b, gathered
 };
 
 /// Method::multigrid: cycles of AgglomerationMultigrid until the tolerance of the settings

@@ -67,6 +67,19 @@ void all_gather(std::span<const double> mine, std::span<const int> counts, std::
         "Allgatherv");
 }
 
+void all_gather_in_place(std::span<double> all, std::span<const int> start) {
+  const int ranks = world_size();
+  if (static_cast<int>(start.size()) != ranks + 1 || static_cast<std::size_t>(start.back()) != all.size())
+    throw Error("all_gather_in_place: the ranges do not cover the vector");
+  if (ranks == 1) return;
+  thread_local std::vector<int> counts;
+  counts.resize(static_cast<std::size_t>(ranks));
+  for (int r = 0; r < ranks; ++r) counts[static_cast<std::size_t>(r)] = start[static_cast<std::size_t>(r) + 1] - start[static_cast<std::size_t>(r)];
+  check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, all.data(), counts.data(), start.data(), MPI_DOUBLE,
+                       MPI_COMM_WORLD),
+        "Allgatherv");
+}
+
 double all_sum(double value) {
   if (world_size() == 1) return value;
   double sum = 0.0;

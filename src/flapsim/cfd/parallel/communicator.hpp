@@ -18,6 +18,9 @@ inline bool is_writer() { return world_rank() == 0; }
 /// Every rank's `mine` concatenated in rank order into `all` (whose size is the sum of
 /// `counts`, counts[r] the size of rank r's part), on every rank (MPI_Allgatherv).
 void all_gather(std::span<const double> mine, std::span<const int> counts, std::span<double> all);
+/// The same in place: rank r's values are all[start[r] .. start[r + 1]) (start: size ranks + 1),
+/// and every rank ends with every rank's.
+void all_gather_in_place(std::span<double> all, std::span<const int> start);
 /// Sum and maximum over the ranks, on every rank.
 double all_sum(double value);
 /// Element-wise sums over the ranks, in place (one reduction for several values).

@@ -25,8 +25,9 @@ class RowDistribution {
   /// Cells per rank, and each rank's first global row (size ranks() + 1).
   const std::vector<int>& counts() const { return counts_; }
   const std::vector<int>& row_start() const { return row_start_; }
-  /// The global row of each cell.
+  /// The global row of each cell, and the cell of each global row.
   const std::vector<int>& global_of_cell() const { return global_of_cell_; }
+  const std::vector<int>& cell_of_global() const { return cell_of_global_; }
   /// The rank that owns each cell.
   int owner(int cell) const { return part_[static_cast<std::size_t>(cell)]; }
 
