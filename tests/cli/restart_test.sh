@@ -74,7 +74,9 @@ every=4
 common=(--set "blocks.background.generate.cells=[48, 24]" --set blocks.cylinder.generate.n_around=32
         --set blocks.cylinder.generate.n_radial=8 --set blocks.cylinder.generate.growth=1.2
         --set blocks.cylinder.transition_width=0.1m --set time.step=0.25s --set checkpoint.every=$every --quiet)
-run() { "$flapsim" cfd "$case" "${common[@]}" "$@"; }
+# LAUNCH (environment): a launcher for every run, e.g. "mpirun -np 2" (the 2-rank restart test).
+read -r -a launch <<<"${LAUNCH:-}"
+run() { "${launch[@]}" "$flapsim" cfd "$case" "${common[@]}" "$@"; }
 same() {  # the restarted run's files against the uninterrupted one's
   cmp -s "$tmp/whole/forces.csv" "$tmp/cut/forces.csv" || fail "forces.csv differs from the uninterrupted run's"
   cmp -s "$tmp/whole/fields/cylinder_000040.vtu" "$tmp/cut/fields/cylinder_000040.vtu" ||

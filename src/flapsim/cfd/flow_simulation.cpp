@@ -375,6 +375,7 @@ void FlowSimulation::put_blocks(const std::vector<std::vector<Vec3>>& points, co
 FlowSimulation::Restart FlowSimulation::capture(bool with_geometry) {
   Impl& im = *impl_;
   im.solver->restart_linear_setup();
+  im.solver->exchange_faces(state_);  // a parallel run's face values, whole on every rank
   Restart r;
   r.state = state_;
   r.memory = im.solver->memory();

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
 #include "flapsim/cfd/fvm/gradient.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/cfd/overset/stencil.hpp"
+#include "flapsim/cfd/parallel/communicator.hpp"
 #include "flapsim/cfd/parallel/row_distribution.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/stopwatch.hpp"
@@ -127,6 +129,8 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
     if (t == BcType::pressure_outlet && patches[i].size > 0) has_fixed_pressure_ = true;
     if (t == BcType::overset && patches[i].size > 0) has_overset_patch_ = true;
   }
+  faces_.resize(static_cast<std::size_t>(m.n_internal_faces()));
+  std::iota(faces_.begin(), faces_.end(), Index{0});
   Work& w = *work_;
   w.momentum_solver = linear::make_linear_solver(model_.coupling.momentum_solver);
   w.pressure_solver = linear::make_linear_solver(model_.coupling.pressure_solver);
@@ -182,6 +186,64 @@ void FlowSolver::set_distribution(std::shared_ptr<const parallel::RowDistributio
     }
   }
   distribution_ = std::move(rows);
+  const Index ni = mesh_.n_internal_faces();
+  faces_.resize(static_cast<std::size_t>(ni));
+  std::iota(faces_.begin(), faces_.end(), Index{0});
+  own_.clear();
+  face_order_.clear();
+  face_counts_.clear();
+  if (!distributed) return;
+  const parallel::RowDistribution& d = *distribution_;
+  own_.assign(static_cast<std::size_t>(mesh_.n_cells()), 0);
+  for (int c : d.owned_cells()) own_[static_cast<std::size_t>(c)] = 1;
+  faces_.clear();
+  for (Index f = 0; f < ni; ++f)
+    if (own_[static_cast<std::size_t>(mesh_.face_owner(f))] || own_[static_cast<std::size_t>(mesh_.face_neighbour(f))])
+      faces_.push_back(f);
+  face_counts_.assign(static_cast<std::size_t>(d.ranks()), 0);
+  for (Index f = 0; f < mesh_.n_faces(); ++f) ++face_counts_[static_cast<std::size_t>(d.owner(mesh_.face_owner(f)))];
+  face_order_.resize(static_cast<std::size_t>(mesh_.n_faces()));
+  std::vector<int> next(static_cast<std::size_t>(d.ranks()), 0);
+  std::exclusive_scan(face_counts_.begin(), face_counts_.end(), next.begin(), 0);
+  for (Index f = 0; f < mesh_.n_faces(); ++f)
+    face_order_[static_cast<std::size_t>(next[static_cast<std::size_t>(d.owner(mesh_.face_owner(f)))]++)] = f;
+}
+
+void FlowSolver::exchange_cells(std::vector<double>& v) const {
+  if (!own_.empty()) distribution_->gather_cells(v, 1);
+}
+
+void FlowSolver::exchange_cells(std::vector<Vec3>& v) const {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  if (!own_.empty()) distribution_->gather_cells({v.data()->data(), 3 * v.size()}, 3);
+}
+
+void FlowSolver::exchange_faces(std::vector<double>& v) const {
+  if (own_.empty() || v.size() != face_order_.size()) return;
+  const int rank = distribution_->rank();
+  int first = 0;
+  for (int r = 0; r < rank; ++r) first += face_counts_[static_cast<std::size_t>(r)];
+  std::vector<double> mine(static_cast<std::size_t>(face_counts_[static_cast<std::size_t>(rank)]));
+  for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = v[static_cast<std::size_t>(face_order_[first + i])];
+  std::vector<double> all(face_order_.size());
+  parallel::all_gather(mine, face_counts_, all);
+  for (std::size_t i = 0; i < all.size(); ++i) v[static_cast<std::size_t>(face_order_[i])] = all[i];
+}
+
+void FlowSolver::exchange_faces(FlowState& s) {
+  exchange_faces(s.flux);
+  exchange_faces(s.face_correction);
+  for (auto& old : s.face_correction_old) exchange_faces(old);
+  exchange_faces(work_->relaxation_memory);
+}
+
+void FlowSolver::total(std::span<double> values) const {
+  if (!own_.empty()) parallel::all_sum(values);
+}
+
+bool FlowSolver::agree(bool mine) const {
+  if (own_.empty()) return mine;
+  return parallel::all_sum(mine ? 0.0 : 1.0) == 0.0;
 }
 
 void FlowSolver::restart_linear_setup() {
@@ -441,20 +503,24 @@ FlowState FlowSolver::initial_state(const std::function<Vec3(const Vec3&)>& velo
 
 void FlowSolver::gradient(std::span<const double> phi, std::span<const double> boundary,
                           std::vector<Vec3>& grad, std::vector<Vec3>& previous,
-                          std::span<const double> immersed) const {
+                          std::span<const double> immersed, bool split) const {
   const mesh::Mesh& m = mesh_;
   const FvGeometry& g = geometry_;
+  // split: this rank's cells only (its faces), then exchanged.
+  const std::span<const Index> faces = split ? std::span<const Index>(faces_) : std::span<const Index>{};
   if (model_.discretisation.gradient == GradientScheme::least_squares) {
-    least_squares_gradient(m, g, phi, boundary, grad);
+    least_squares_gradient(m, g, phi, boundary, grad, faces);
     correct_immersed_gradient(phi, immersed, {}, false, grad);
+    if (split) exchange_cells(grad);
     return;
   }
   // The high-order face values of the Gauss gradient use the previous iteration's gradient
   // (Eq. 4.17 "grad^old"); `previous` holds it on entry.
   const bool high_order = model_.coupling.high_order_face_interpolation;
   previous.swap(grad);
-  gauss_gradient(m, g, phi, boundary, previous, high_order, grad);
+  gauss_gradient(m, g, phi, boundary, previous, high_order, grad, faces);
   correct_immersed_gradient(phi, immersed, previous, high_order, grad);
+  if (split) exchange_cells(grad);
 }
 
 void FlowSolver::correct_immersed_gradient(std::span<const double> phi, std::span<const double> face_values,
@@ -547,6 +613,7 @@ void FlowSolver::neighbour_correction(FlowState& s) {
       s.velocity[c][k] -= (w.residual[c] - a_p * w.x[c]) / a_p;
     }
   }
+  exchange_cells(s.velocity);  // exact in this rank's cells (its rows) only
   interpolate_fringe(s.velocity);
 }
 
@@ -565,12 +632,13 @@ void FlowSolver::pressure_correction_gradient(const linear::Vector& pc_values) {
   }
   std::span<const double> pc(pc_values.data(), static_cast<std::size_t>(nc));
   if (model_.discretisation.gradient == GradientScheme::least_squares)
-    least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc);
+    least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc, faces_);
   else
-    gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc);
+    gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc, faces_);
   // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
   for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_pc[i] = pc[immersed_[i].cell];
   correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
+  exchange_cells(w.grad_pc);
 }
 
 void FlowSolver::add_non_orthogonal_flux(Index pin, bool loose) {
@@ -581,7 +649,7 @@ void FlowSolver::add_non_orthogonal_flux(Index pin, bool loose) {
   const FvGeometry& g = geometry_;
   Work& w = *work_;
   const Index ni = m.n_internal_faces();
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     if (skip_face(f)) continue;
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
@@ -633,7 +701,7 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
     if (h1 != 0.0) h += h1 * s.face_correction_old[1][f];
     return h;
   };
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     if (skip_face(f)) {
       s.flux[f] = 0.0;
       continue;
@@ -701,7 +769,7 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
 
   // Step 3, Eq. (4.10): pressure correction from the continuity imbalance of the face fluxes.
   std::fill(w.divergence.begin(), w.divergence.end(), 0.0);
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     w.divergence[m.face_owner(f)] += s.flux[f];
     w.divergence[m.face_neighbour(f)] -= s.flux[f];
   }
@@ -751,16 +819,23 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
   }
   double imbalance = 0.0, flux_sum = 0.0;
   for (Index c = 0; c < nc; ++c)
-    if (c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c))))
+    if (owns(c) && c != pin && (coupling_.empty() || coupling_.active(c) || (loose && coupling_.fringe(c))))
       imbalance += std::abs(w.divergence[c]);
-  for (Index f = 0; f < nf; ++f) flux_sum += std::abs(s.flux[f]);
+  for (Index f = 0; f < nf; ++f)  // each face once over the ranks: by the rank of its owner
+    if (owns(m.face_owner(f))) flux_sum += std::abs(s.flux[f]);
+  {
+    double sums[2] = {imbalance, flux_sum};
+    total(sums);
+    imbalance = sums[0];
+    flux_sum = sums[1];
+  }
   // Relative to the flux through all faces (the flow's own scale).
   // The residual of the iteration is the first corrector's (the predicted velocity's).
   if (first) report.continuity_residual = flux_sum > 0.0 ? imbalance / flux_sum : 0.0;
 
   FvMatrix& ap = w.pressure;
   ap.zero();
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     if (skip_face(f)) continue;
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
@@ -840,7 +915,7 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
   }
 
   // Step 5, Eq. (4.12): corrections of face fluxes, pressure and cell velocities.
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     if (skip_face(f)) continue;
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
@@ -911,10 +986,10 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     for (Index c = 0; c < nc; ++c) w.component[k][c] = s.velocity[c][k];
     for (Index f = ni; f < nf; ++f) w.boundary_component[k][f - ni] = s.boundary_velocity[f - ni][k];
     for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_component[k][i] = immersed_velocity_[i][k];
-    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k]);
+    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k], true);
     interpolate_fringe(w.grad_u[k]);
   }
-  gradient(s.pressure, s.boundary_pressure, w.grad_p, w.scratch, w.ib_pressure);
+  gradient(s.pressure, s.boundary_pressure, w.grad_p, w.scratch, w.ib_pressure, true);
   interpolate_fringe(w.grad_p);
   update_boundary_values(s, t, true);  // the pressure extrapolation with the new gradient
 
@@ -938,9 +1013,10 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   if (disc.convection == ConvectionScheme::linear_upwind)
     for (int k = 0; k < dim; ++k) {
       limited[k] = w.grad_u[k];
-      limit_gradient(m, w.component[k], w.boundary_component[k], limited[k]);
+      limit_gradient(m, w.component[k], w.boundary_component[k], limited[k], faces_);
+      exchange_cells(limited[k]);
     }
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     if (skip_face(f)) continue;
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
@@ -1041,6 +1117,9 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     w.volume_over_a[c] = m.cell_volume(c) / a_p;
     w.transient_weight[c] = transient ? rho * m.cell_volume(c) / (dt * a_p) : 0.0;
   }
+  // A rank's rows are complete for its own cells only; the faces it shares read the others'.
+  exchange_cells(w.volume_over_a);
+  exchange_cells(w.transient_weight);
   if (!coupling_.empty())
     for (Index c = 0; c < nc; ++c) {
       if (coupling_.active(c)) continue;
@@ -1056,10 +1135,17 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   // OpenFOAM's normalisation of the residual: ||b - A x||_1 / (||A x - A xbar||_1 + ||b - A xbar||_1),
   // xbar the mean of x, so that the measure does not depend on the field's level or the mesh size.
   w.row_sum = am.matrix() * linear::Vector::Ones(nc);
+  // A parallel run's rows are this rank's (the others' are partial here): the norms below are
+  // over its own rows, summed over the ranks.
+  const auto own_rows = [&](linear::Vector& v) {
+    if (!own_.empty())
+      for (Index c = 0; c < nc; ++c)
+        if (!own_[c]) v[c] = 0.0;
+  };
 
   // Rhie-Chow memory of the under-relaxation (Majumdar 1988): (1 - alpha) (F - ubar . S) of the
   // current iterate, so that the converged face flux does not depend on alpha.
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
     Vec3 uf = Vec3::Zero();
@@ -1076,12 +1162,23 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   for (int k = 0; k < dim; ++k) {
     for (Index c = 0; c < nc; ++c) w.x[c] = s.velocity[c][k];
     w.residual = w.rhs[k] - a_mat * w.x;
+    own_rows(w.residual);
     const double mean = w.x.mean();
-    const double norm = (w.rhs[k] - w.residual - mean * w.row_sum).lpNorm<1>() +
-                        (w.rhs[k] - mean * w.row_sum).lpNorm<1>();
-    report.momentum_residual[k] = norm > 0.0 ? w.residual.lpNorm<1>() / norm : 0.0;
+    linear::Vector& ax = w.pc_rhs;  // scratch: A x - A xbar and b - A xbar on this rank's rows
+    ax = w.rhs[k] - w.residual - mean * w.row_sum;
+    own_rows(ax);
+    double sums[5] = {ax.lpNorm<1>(), 0.0, w.residual.lpNorm<1>(), w.residual.squaredNorm(), 0.0};
+    ax = w.rhs[k] - mean * w.row_sum;
+    own_rows(ax);
+    sums[1] = ax.lpNorm<1>();
+    ax = w.rhs[k];
+    own_rows(ax);
+    sums[4] = ax.squaredNorm();
+    total(sums);
+    const double norm = sums[0] + sums[1];
+    report.momentum_residual[k] = norm > 0.0 ? sums[2] / norm : 0.0;
     // A system already solved to round-off is left alone: a relative tolerance cannot be met there.
-    if (w.residual.norm() <= 1e-13 * w.rhs[k].norm()) continue;
+    if (std::sqrt(sums[3]) <= 1e-13 * std::sqrt(sums[4])) continue;
     const auto t0 = SteadyClock::now();
     const linear::SolveStats st = w.momentum_solver->solve(a_mat, w.rhs[k], w.x);
     linear_seconds_ += seconds_since(t0);
@@ -1114,7 +1211,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   update_boundary_values(s, t, false);
   double div2 = 0.0, vol = 0.0;
   std::fill(w.divergence.begin(), w.divergence.end(), 0.0);
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     const double lam = g.lambda[f];
     const double q = ((1.0 - lam) * s.velocity[m.face_owner(f)] + lam * s.velocity[m.face_neighbour(f)])
                          .dot(m.face_area_vector(f));
@@ -1133,10 +1230,16 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   for (Index f = ni; f < nf; ++f)
     w.divergence[m.face_owner(f)] += s.boundary_velocity[f - ni].dot(m.face_area_vector(f));
   for (Index c = 0; c < nc; ++c) {
-    if (!coupling_.empty() && !coupling_.active(c)) continue;
+    if (!owns(c) || (!coupling_.empty() && !coupling_.active(c))) continue;
     const double dv = w.divergence[c] / m.cell_volume(c);
     div2 += dv * dv * m.cell_volume(c);
     vol += m.cell_volume(c);
+  }
+  {
+    double sums[2] = {div2, vol};
+    total(sums);
+    div2 = sums[0];
+    vol = sums[1];
   }
   report.divergence_rms = std::sqrt(div2 / vol);
   report.converged = report.continuity_residual < pvc.tolerance &&
@@ -1159,10 +1262,10 @@ void FlowSolver::finish_step(FlowState& s) {
     for (Index c = 0; c < m.n_cells(); ++c) w.component[k][c] = s.velocity[c][k];
     for (Index f = ni; f < m.n_faces(); ++f) w.boundary_component[k][f - ni] = s.boundary_velocity[f - ni][k];
     for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_component[k][i] = immersed_velocity_[i][k];
-    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k]);
+    gradient(w.component[k], w.boundary_component[k], w.grad_u[k], w.scratch, w.ib_component[k], true);
   }
   s.face_correction.assign(static_cast<std::size_t>(m.n_faces()), 0.0);
-  for (Index f = 0; f < ni; ++f) {
+  for (const Index f : faces_) {
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
     Vec3 uf = Vec3::Zero();
@@ -1250,7 +1353,7 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
   for (int it = 0; it < iterations; ++it) {
     report = outer_iteration(s, dt, true);
     report.outer_iterations = it + 1;
-    if (!report.finite || !all_finite(s)) {
+    if (!agree(report.finite && all_finite(s))) {
       s = backup;
       throw SimulationError(fmt::format(
           "flow solver: the fields became non-finite in step {} (t = {:.6g} s), outer iteration {}; "
@@ -1286,7 +1389,7 @@ IterationReport FlowSolver::solve_steady(FlowState& s,
   for (int it = 0; it < model_.coupling.max_outer_iterations; ++it) {
     report = outer_iteration(s, 0.0, false);
     report.outer_iterations = it + 1;
-    if (!report.finite || !all_finite(s)) {
+    if (!agree(report.finite && all_finite(s))) {
       s = last;
       throw SimulationError(fmt::format(
           "flow solver: the fields became non-finite at steady iteration {}; stronger "

@@ -146,6 +146,10 @@ class FlowSolver {
   /// Null: serial again.
   void set_distribution(std::shared_ptr<const parallel::RowDistribution> rows);
   const parallel::RowDistribution* distribution() const { return distribution_.get(); }
+  /// A parallel run's face values (fluxes and their histories, the under-relaxation memory) are
+  /// exact on the faces of a rank's own cells only; this gives every rank every face's value
+  /// from the rank that owns its owner cell (before a restart file is written). Collective.
+  void exchange_faces(FlowState& state);
   /// Wall time spent in the linear solves (momentum and pressure) since construction [s].
   double linear_solve_seconds() const { return linear_seconds_; }
 
@@ -163,7 +167,7 @@ class FlowSolver {
   /// replaces the hidden cell's value at the immersed faces by the face value.
   void gradient(std::span<const double> phi, std::span<const double> boundary,
                 std::vector<Vec3>& grad, std::vector<Vec3>& previous,
-                std::span<const double> immersed = {}) const;
+                std::span<const double> immersed = {}, bool split = false) const;
   /// Pressure at the immersed faces (zero normal gradient, extrapolated like a wall's), also
   /// given to the hidden cells behind them.
   void update_immersed_values(FlowState& state, std::vector<double>& pressure) const;
@@ -197,6 +201,20 @@ class FlowSolver {
   void require_coupling() const;
   std::unique_ptr<Work> work_;
   std::shared_ptr<const parallel::RowDistribution> distribution_;
+  // The interior faces this rank computes (all of them serially; in a parallel run those of its
+  // own cells), and which cells it owns (empty serially).
+  std::vector<Index> faces_;
+  std::vector<char> own_;
+  std::vector<Index> face_order_;  // parallel: the faces rank after rank (by their owner cell)
+  std::vector<int> face_counts_;
+  bool owns(Index c) const { return own_.empty() || own_[static_cast<std::size_t>(c)]; }
+  /// Every rank's values of its own cells, to all ranks (a no-op serially).
+  void exchange_cells(std::vector<double>& v) const;
+  void exchange_cells(std::vector<Vec3>& v) const;
+  void exchange_faces(std::vector<double>& v) const;
+  /// Sums over the ranks in place; whether every rank says true.
+  void total(std::span<double> values) const;
+  bool agree(bool mine) const;
   double linear_seconds_ = 0.0;
   int auto_non_orthogonal_correctors_ = 0;  ///< used when the model leaves them automatic
 };

@@ -263,11 +263,14 @@ nlohmann::json FlowRun::finish(const std::string& status, const fvm::IterationRe
 // The restart file: the simulation's restart data, and what the run needs to go on writing its
 // files as if it had not stopped (their lengths, the field series, the tallies).
 void FlowRun::write_checkpoint(long step) {
+  // On every rank: the restart data restart the linear solvers' reuse alike and gather the
+  // face values (collective); rank 0 writes them.
+  const FlowSimulation::Restart data = sim_.restart_data();
   if (!writer_) return;
   residuals_.flush();
   forces_.flush();
   CheckpointWriter out(dir_ / kCheckpoint);
-  write_restart(out, "flow", sim_.restart_data());
+  write_restart(out, "flow", data);
   write_run_identity(out, c_.name, c_.time_step, fields_);
   const std::int64_t counters[4] = {step, linear_misses_, steps_not_converged_, max_chained_donors_};
   out.put("run/counters", std::span<const std::int64_t>(counters, 4));

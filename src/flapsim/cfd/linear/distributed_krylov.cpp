@@ -134,7 +134,19 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
 }
 
 void DistributedKrylovSolver::extract(const CsrMatrix& a) {
-  for (std::size_t i = 0; i < global_entry_.size(); ++i) global_.valuePtr()[i] = a.valuePtr()[global_entry_[i]];
+  if (multigrid_) {
+    // The whole system on every rank (the hierarchy is built alike everywhere), but each rank's
+    // rows are exact only where it assembled them: its own rows, contiguous in the global
+    // numbering, to every rank.
+    const parallel::RowDistribution& d = *rows_;
+    const int* start = global_.outerIndexPtr();
+    const int lo = start[d.row_start()[static_cast<std::size_t>(d.rank())]];
+    const int hi = start[d.row_start()[static_cast<std::size_t>(d.rank()) + 1]];
+    for (int i = lo; i < hi; ++i) global_.valuePtr()[i] = a.valuePtr()[global_entry_[static_cast<std::size_t>(i)]];
+    entry_start_.resize(d.row_start().size());
+    for (std::size_t r = 0; r < d.row_start().size(); ++r) entry_start_[r] = start[d.row_start()[r]];
+    parallel::all_gather_in_place({global_.valuePtr(), static_cast<std::size_t>(global_.nonZeros())}, entry_start_);
+  }
   for (std::size_t i = 0; i < local_entry_.size(); ++i) local_.valuePtr()[i] = a.valuePtr()[local_entry_[i]];
   for (std::size_t i = 0; i < diagonal_entry_.size(); ++i) diagonal_.valuePtr()[i] = a.valuePtr()[diagonal_entry_[i]];
 }
@@ -219,9 +231,9 @@ SolveStats DistributedKrylovSolver::solve(const CsrMatrix& a, const Vector& b, V
   if (rows_ == nullptr) throw Error("distributed Krylov solver: no row distribution set");
   if (rows_->n_cells() != a.rows())
     throw Error(fmt::format("distributed Krylov solver: {} rows distributed, a matrix of {}", rows_->n_cells(), a.rows()));
-  // The whole initial residual on every rank (the same everywhere): the target and the trivial
-  // cases exactly as the serial solvers have them.
-  const SolveStart start = start_solve(settings_, a, b, x, full_r_);
+  // The system is exact in each rank's own rows (the flow solver assembles those): the norms
+  // over them, summed over the ranks, and the trivial cases as the serial solvers have them.
+  const SolveStart start = start_distributed_solve(settings_, a, b, x, rows_->owned_cells());
   SolveStats stats = start.stats;
   if (start.finished) return stats;
   stats.final_residual = stats.initial_residual;
@@ -237,12 +249,13 @@ SolveStats DistributedKrylovSolver::solve(const CsrMatrix& a, const Vector& b, V
   for (std::size_t i = 0; i < owned.size(); ++i) {
     b_[static_cast<Eigen::Index>(i)] = b[owned[i]];
     x_[static_cast<Eigen::Index>(i)] = x[owned[i]];
-    r_[static_cast<Eigen::Index>(i)] = full_r_[owned[i]];
   }
+  multiply(x_, t_);
+  r_ = b_ - t_;
   bicgstab(start.target, stats);
   rows_->gather({x_.data(), static_cast<std::size_t>(x_.size())}, x);
-  // The claim is checked on the whole system, alike on every rank.
-  stats.final_residual = residual_norm(a, b, x, full_r_);
+  // The claim is checked on the rows of the system, alike on every rank.
+  stats.final_residual = distributed_residual_norm(a, b, x, owned);
   stats.converged = stats.final_residual <= start.target;
   return stats;
 }

@@ -59,7 +59,7 @@ class DistributedKrylovSolver final : public LinearSolver {
   CsrMatrix diagonal_;  // owned rows x owned columns
   std::vector<int> local_entry_, diagonal_entry_;  // index into the whole matrix's values
   CsrMatrix global_;  // multigrid: the whole system in the global numbering
-  std::vector<int> global_entry_;
+  std::vector<int> global_entry_, entry_start_;
   Vector full_b_, full_x_;
   Ilu0 ilu_;
   std::unique_ptr<AgglomerationMultigrid> multigrid_;

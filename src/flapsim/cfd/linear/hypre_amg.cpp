@@ -342,7 +342,10 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
     a_ptr = &compressed;
   }
   const CsrMatrix& a = *a_ptr;
-  const SolveStart start = start_solve(settings_, a, b, x, m.r);
+  // Distributed: the system is exact in each rank's own rows only (the flow solver assembles
+  // those), so the norms are over them, summed over the ranks.
+  const SolveStart start = m.distributed() ? start_distributed_solve(settings_, a, b, x, m.distribution->owned_cells())
+                                           : start_solve(settings_, a, b, x, m.r);
   SolveStats stats = start.stats;
   // A finite ||b - A x0|| also means finite A and b (NaN or Inf anywhere in them reaches r0).
   if (start.finished) return stats;
@@ -402,7 +405,8 @@ SolveStats HypreSolver::solve(const CsrMatrix& a_in, const Vector& b, Vector& x)
   HYPRE_ClearAllErrors();
   m.download(x);
   stats.iterations = iterations;
-  stats.final_residual = residual_norm(a, b, x, m.r);
+  stats.final_residual = m.distributed() ? distributed_residual_norm(a, b, x, m.distribution->owned_cells())
+                                         : residual_norm(a, b, x, m.r);
   if (!std::isfinite(stats.final_residual)) {
     // A breakdown that produced NaN/Inf: hand back the guess rather than a poisoned field.
     x = m.x0;

@@ -3,6 +3,8 @@
 /// The part of a solve every backend shares: argument checks, the initial residual, the stopping
 /// target of LinearSolverSettings and the cases that need no iteration at all. Internal to the
 /// linear-solver backends (krylov.cpp, hypre_amg.cpp).
+#include <span>
+
 #include "flapsim/cfd/linear/linear_solver.hpp"
 
 namespace flapsim::cfd::linear {
@@ -24,5 +26,12 @@ struct SolveStart {
 /// the target is converged after 0 iterations.
 SolveStart start_solve(const LinearSolverSettings& settings, const CsrMatrix& a, const Vector& b,
                        Vector& x, Vector& r);
+
+/// ||b - A x||_2 of a parallel run, whose rows are exact in each rank's own rows only: the sum
+/// over this rank's `owned` rows (x whole), summed over the ranks. Collective.
+double distributed_residual_norm(const CsrMatrix& a, const Vector& b, const Vector& x, std::span<const int> owned);
+/// start_solve() with those norms: the same decision on every rank.
+SolveStart start_distributed_solve(const LinearSolverSettings& settings, const CsrMatrix& a, const Vector& b,
+                                   Vector& x, std::span<const int> owned);
 
 }  // namespace flapsim::cfd::linear

@@ -1,5 +1,7 @@
 #include "flapsim/cfd/parallel/row_distribution.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "flapsim/cfd/parallel/communicator.hpp"
@@ -29,7 +31,6 @@ RowDistribution::RowDistribution(std::span<const int> part, int ranks, int rank)
     global_of_cell_[c] = g;
     cell_of_global_[static_cast<std::size_t>(g)] = static_cast<int>(c);
   }
-  buffer_.resize(part_.size());
 }
 
 std::span<const int> RowDistribution::owned_cells() const {
@@ -38,9 +39,27 @@ std::span<const int> RowDistribution::owned_cells() const {
 }
 
 void RowDistribution::gather(std::span<const double> mine, Eigen::VectorXd& x) const {
+  buffer_.resize(part_.size());
   all_gather(mine, counts_, buffer_);
   x.resize(n_cells());
   for (std::size_t g = 0; g < buffer_.size(); ++g) x[cell_of_global_[g]] = buffer_[g];
+}
+
+void RowDistribution::gather_cells(std::span<double> values, int components) const {
+  const auto k = static_cast<std::size_t>(components);
+  if (values.size() != part_.size() * k)
+    throw Error(fmt::format("gather_cells: {} values for {} cells of {} components", values.size(), part_.size(), k));
+  if (ranks() == 1) return;
+  const auto owned = owned_cells();
+  mine_.resize(owned.size() * k);
+  for (std::size_t i = 0; i < owned.size(); ++i)
+    std::copy_n(values.data() + static_cast<std::size_t>(owned[i]) * k, k, mine_.data() + i * k);
+  scaled_counts_.resize(counts_.size());
+  for (std::size_t r = 0; r < counts_.size(); ++r) scaled_counts_[r] = counts_[r] * components;
+  buffer_.resize(values.size());
+  all_gather(mine_, scaled_counts_, buffer_);
+  for (std::size_t g = 0; g < part_.size(); ++g)
+    std::copy_n(buffer_.data() + g * k, k, values.data() + static_cast<std::size_t>(cell_of_global_[g]) * k);
 }
 
 }  // namespace flapsim::cfd::parallel

@@ -34,11 +34,16 @@ class RowDistribution {
   /// Every rank's values of its own cells (`mine`, in owned_cells() order) into `x` (cell
   /// order, size n_cells()), on every rank: the exchange that keeps replicated fields equal.
   void gather(std::span<const double> mine, Eigen::VectorXd& x) const;
+  /// In place: `values` holds `components` doubles per cell (cell order); every rank's values of
+  /// its own cells replace the others' on every rank (the exchange after a computation that is
+  /// exact in a rank's own cells only).
+  void gather_cells(std::span<double> values, int components) const;
 
  private:
   int rank_;
   std::vector<int> part_, counts_, row_start_, global_of_cell_, cell_of_global_;
-  mutable std::vector<double> buffer_;  // the gathered values in global-row order
+  mutable std::vector<double> buffer_, mine_;  // the gathered values in global-row order, this rank's
+  mutable std::vector<int> scaled_counts_;
 };
 
 }  // namespace flapsim::cfd::parallel
