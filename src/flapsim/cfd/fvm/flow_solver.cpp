@@ -65,6 +65,7 @@ struct FlowSolver::Work {
   linear::Vector pc;   // pressure correction p'
   linear::Vector residual;
   linear::Vector row_sum;
+  linear::Vector ones;
   linear::Vector pc_rhs;
   std::vector<double> component[3];           // u_k per cell
   std::vector<double> boundary_component[3];  // u_k per boundary face
@@ -131,6 +132,8 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
   }
   faces_.resize(static_cast<std::size_t>(m.n_internal_faces()));
   std::iota(faces_.begin(), faces_.end(), Index{0});
+  cells_.resize(static_cast<std::size_t>(m.n_cells()));
+  std::iota(cells_.begin(), cells_.end(), Index{0});
   Work& w = *work_;
   w.momentum_solver = linear::make_linear_solver(model_.coupling.momentum_solver);
   w.pressure_solver = linear::make_linear_solver(model_.coupling.pressure_solver);
@@ -192,10 +195,13 @@ void FlowSolver::set_distribution(std::shared_ptr<const parallel::RowDistributio
   own_.clear();
   face_order_.clear();
   face_counts_.clear();
+  cells_.resize(static_cast<std::size_t>(mesh_.n_cells()));
+  std::iota(cells_.begin(), cells_.end(), Index{0});
   if (!distributed) return;
   const parallel::RowDistribution& d = *distribution_;
   own_.assign(static_cast<std::size_t>(mesh_.n_cells()), 0);
   for (int c : d.owned_cells()) own_[static_cast<std::size_t>(c)] = 1;
+  cells_.assign(d.owned_cells().begin(), d.owned_cells().end());
   faces_.clear();
   for (Index f = 0; f < ni; ++f)
     if (own_[static_cast<std::size_t>(mesh_.face_owner(f))] || own_[static_cast<std::size_t>(mesh_.face_neighbour(f))])
@@ -508,8 +514,9 @@ void FlowSolver::gradient(std::span<const double> phi, std::span<const double> b
   const FvGeometry& g = geometry_;
   // split: this rank's cells only (its faces), then exchanged.
   const std::span<const Index> faces = split ? std::span<const Index>(faces_) : std::span<const Index>{};
+  const std::span<const Index> cells = split && !own_.empty() ? std::span<const Index>(cells_) : std::span<const Index>{};
   if (model_.discretisation.gradient == GradientScheme::least_squares) {
-    least_squares_gradient(m, g, phi, boundary, grad, faces);
+    least_squares_gradient(m, g, phi, boundary, grad, faces, cells);
     correct_immersed_gradient(phi, immersed, {}, false, grad);
     if (split) exchange_cells(grad);
     return;
@@ -518,7 +525,7 @@ void FlowSolver::gradient(std::span<const double> phi, std::span<const double> b
   // (Eq. 4.17 "grad^old"); `previous` holds it on entry.
   const bool high_order = model_.coupling.high_order_face_interpolation;
   previous.swap(grad);
-  gauss_gradient(m, g, phi, boundary, previous, high_order, grad, faces);
+  gauss_gradient(m, g, phi, boundary, previous, high_order, grad, faces, cells);
   correct_immersed_gradient(phi, immersed, previous, high_order, grad);
   if (split) exchange_cells(grad);
 }
@@ -632,9 +639,9 @@ void FlowSolver::pressure_correction_gradient(const linear::Vector& pc_values) {
   }
   std::span<const double> pc(pc_values.data(), static_cast<std::size_t>(nc));
   if (model_.discretisation.gradient == GradientScheme::least_squares)
-    least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc, faces_);
+    least_squares_gradient(m, g, pc, w.pc_boundary, w.grad_pc, faces_, own_cells());
   else
-    gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc, faces_);
+    gauss_gradient(m, g, pc, w.pc_boundary, w.scratch, false, w.grad_pc, faces_, own_cells());
   // Zero normal gradient at the immersed faces (as at walls): p'_w = p'_P.
   for (std::size_t i = 0; i < immersed_.size(); ++i) w.ib_pc[i] = pc[immersed_[i].cell];
   correct_immersed_gradient(pc, w.ib_pc, {}, false, w.grad_pc);
@@ -855,9 +862,9 @@ void FlowSolver::pressure_correction(FlowState& s, bool transient, bool first, I
       ap.diagonal(p) += w.volume_over_a[p] * g.area[f] / g.d_dot_n[f];
     }
   }
-  for (Index c = 0; c < nc; ++c) w.pc_rhs[c] = -w.divergence[c];
+  for (const Index c : cells_) w.pc_rhs[c] = -w.divergence[c];
   if (!coupling_.empty())
-    for (Index c = 0; c < nc; ++c) {
+    for (const Index c : cells_) {
       if (coupling_.active(c)) continue;
       if (coupling_.fringe(c) && loose) continue;
       if (coupling_.fringe(c)) {
@@ -999,7 +1006,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   for (int k = 0; k < 3; ++k) w.rhs[k].setZero();
   if (transient) {
     const TimeCoefficients tc = w.tc;
-    for (Index c = 0; c < nc; ++c) {
+    for (const Index c : cells_) {
       am.diagonal(c) += rho * tc.c0 * m.cell_volume(c) / dt;
       for (int k = 0; k < dim; ++k) {
         double old = tc.c1 * s.volume_old[0][c] * s.velocity_old[0][c][k];
@@ -1013,7 +1020,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   if (disc.convection == ConvectionScheme::linear_upwind)
     for (int k = 0; k < dim; ++k) {
       limited[k] = w.grad_u[k];
-      limit_gradient(m, w.component[k], w.boundary_component[k], limited[k], faces_);
+      limit_gradient(m, w.component[k], w.boundary_component[k], limited[k], faces_, own_cells());
       exchange_cells(limited[k]);
     }
   for (const Index f : faces_) {
@@ -1093,7 +1100,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     am.diagonal(p) += d;
     for (int k = 0; k < dim; ++k) w.rhs[k][p] += (d - mdot) * uw[k];
   }
-  for (Index c = 0; c < nc; ++c) {
+  for (const Index c : cells_) {
     const double v = m.cell_volume(c);
     for (int k = 0; k < dim; ++k) w.rhs[k][c] -= v * w.grad_p[c][k];
     if (model_.body_force) {
@@ -1103,7 +1110,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   }
   // Under-relaxation (Patankar): a_P / alpha, plus (1 - alpha) / alpha a_P u_P on the right.
   const double alpha = pvc.velocity_relaxation;
-  for (Index c = 0; c < nc; ++c) {
+  for (const Index c : cells_) {
     const double a0 = am.diagonal(c);
     am.diagonal(c) = a0 / alpha;
     for (int k = 0; k < dim; ++k) w.rhs[k][c] += (1.0 - alpha) / alpha * a0 * s.velocity[c][k];
@@ -1112,7 +1119,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   // V / a_P from the finite-volume rows (fringe cells keep theirs for the Rhie-Chow faces they
   // share with active cells), then the overset rows: Eq. (4.9) for fringe cells, identities
   // (the value kept) for hidden ones.
-  for (Index c = 0; c < nc; ++c) {
+  for (const Index c : cells_) {
     const double a_p = am.diagonal(c);
     w.volume_over_a[c] = m.cell_volume(c) / a_p;
     w.transient_weight[c] = transient ? rho * m.cell_volume(c) / (dt * a_p) : 0.0;
@@ -1121,7 +1128,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   exchange_cells(w.volume_over_a);
   exchange_cells(w.transient_weight);
   if (!coupling_.empty())
-    for (Index c = 0; c < nc; ++c) {
+    for (const Index c : cells_) {
       if (coupling_.active(c)) continue;
       if (coupling_.fringe(c)) {
         am.set_interpolation_row(c, coupling_);
@@ -1134,7 +1141,21 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
 
   // OpenFOAM's normalisation of the residual: ||b - A x||_1 / (||A x - A xbar||_1 + ||b - A xbar||_1),
   // xbar the mean of x, so that the measure does not depend on the field's level or the mesh size.
-  w.row_sum = am.matrix() * linear::Vector::Ones(nc);
+  // This rank's rows (all of them serially): the others are partial in a parallel run.
+  const auto product = [&](const linear::CsrMatrix& a, const linear::Vector& x, linear::Vector& y) {
+    const int* start = a.outerIndexPtr();
+    const int* col = a.innerIndexPtr();
+    const double* val = a.valuePtr();
+    if (y.size() != nc) y.resize(nc);
+    if (!own_.empty()) y.setZero();
+    for (const Index c : cells_) {
+      double sum = 0.0;
+      for (int k = start[c]; k < start[c + 1]; ++k) sum += val[k] * x[col[k]];
+      y[c] = sum;
+    }
+  };
+  w.ones.setOnes(nc);
+  product(am.matrix(), w.ones, w.row_sum);
   // A parallel run's rows are this rank's (the others' are partial here): the norms below are
   // over its own rows, summed over the ranks.
   const auto own_rows = [&](linear::Vector& v) {
@@ -1161,7 +1182,8 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   const linear::CsrMatrix& a_mat = am.matrix();
   for (int k = 0; k < dim; ++k) {
     for (Index c = 0; c < nc; ++c) w.x[c] = s.velocity[c][k];
-    w.residual = w.rhs[k] - a_mat * w.x;
+    product(a_mat, w.x, w.residual);
+    w.residual = w.rhs[k] - w.residual;
     own_rows(w.residual);
     const double mean = w.x.mean();
     linear::Vector& ax = w.pc_rhs;  // scratch: A x - A xbar and b - A xbar on this rank's rows

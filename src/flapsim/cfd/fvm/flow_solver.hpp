@@ -204,7 +204,10 @@ class FlowSolver {
   // The interior faces this rank computes (all of them serially; in a parallel run those of its
   // own cells), and which cells it owns (empty serially).
   std::vector<Index> faces_;
+  std::vector<Index> cells_;  // the cells this rank computes (all serially)
   std::vector<char> own_;
+  /// This rank's cells for the gradient functions: empty (all) serially.
+  std::span<const Index> own_cells() const { return own_.empty() ? std::span<const Index>{} : std::span<const Index>(cells_); }
   std::vector<Index> face_order_;  // parallel: the faces rank after rank (by their owner cell)
   std::vector<int> face_counts_;
   bool owns(Index c) const { return own_.empty() || own_[static_cast<std::size_t>(c)]; }

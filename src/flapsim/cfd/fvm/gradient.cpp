@@ -16,14 +16,29 @@ void for_interior_faces(const mesh::Mesh& m, std::span<const Index> faces, F&& f
     for (const Index i : faces) f(i);
 }
 
+// Calls f for the cells in `cells`, or for all of them.
+template <class F>
+void for_cells(const mesh::Mesh& m, std::span<const Index> cells, F&& f) {
+  if (cells.empty())
+    for (Index c = 0; c < m.n_cells(); ++c) f(c);
+  else
+    for (const Index c : cells) f(c);
+}
+
 }  // namespace
 
 void gauss_gradient(const mesh::Mesh& m, const FvGeometry& g, std::span<const double> phi,
                     std::span<const double> boundary, std::span<const Vec3> previous,
-                    bool high_order, std::vector<Vec3>& gradient, std::span<const Index> faces) {
+                    bool high_order, std::vector<Vec3>& gradient, std::span<const Index> faces,
+                    std::span<const Index> cells) {
   const Index nc = m.n_cells();
   const Index ni = m.n_internal_faces();
-  gradient.assign(static_cast<std::size_t>(nc), Vec3::Zero());
+  // A subset of cells: only theirs are zeroed and exact (the faces reach others, whose values
+  // are then left partial for the caller to replace).
+  if (cells.empty() || static_cast<Index>(gradient.size()) != nc)
+    gradient.assign(static_cast<std::size_t>(nc), Vec3::Zero());
+  else
+    for (const Index c : cells) gradient[c].setZero();
   for_interior_faces(m, faces, [&](Index f) {
     const Index p = m.face_owner(f);
     const Index n = m.face_neighbour(f);
@@ -34,12 +49,12 @@ void gauss_gradient(const mesh::Mesh& m, const FvGeometry& g, std::span<const do
   });
   for (Index f = ni; f < m.n_faces(); ++f)
     gradient[m.face_owner(f)] += boundary[f - ni] * m.face_area_vector(f);
-  for (Index c = 0; c < nc; ++c) gradient[c] /= m.cell_volume(c);
+  for_cells(m, cells, [&](Index c) { gradient[c] /= m.cell_volume(c); });
 }
 
 void least_squares_gradient(const mesh::Mesh& m, const FvGeometry& g, std::span<const double> phi,
                             std::span<const double> boundary, std::vector<Vec3>& gradient,
-                            std::span<const Index> faces) {
+                            std::span<const Index> faces, std::span<const Index> cells) {
   const Index nc = m.n_cells();
   const Index ni = m.n_internal_faces();
   std::vector<Vec3> rhs(static_cast<std::size_t>(nc), Vec3::Zero());
@@ -57,12 +72,12 @@ void least_squares_gradient(const mesh::Mesh& m, const FvGeometry& g, std::span<
     rhs[p] += d * ((boundary[f - ni] - phi[p]) / d.squaredNorm());
   }
   gradient.resize(static_cast<std::size_t>(nc));
-  for (Index c = 0; c < nc; ++c) gradient[c] = g.lsq_inverse[c] * rhs[c];
+  for_cells(m, cells, [&](Index c) { gradient[c] = g.lsq_inverse[c] * rhs[c]; });
 }
 
 void limit_gradient(const mesh::Mesh& m, std::span<const double> phi,
                     std::span<const double> boundary, std::vector<Vec3>& gradient,
-                    std::span<const Index> faces) {
+                    std::span<const Index> faces, std::span<const Index> cells) {
   const Index nc = m.n_cells();
   const Index ni = m.n_internal_faces();
   std::vector<double> lo(phi.begin(), phi.end()), hi(phi.begin(), phi.end());
@@ -93,7 +108,7 @@ void limit_gradient(const mesh::Mesh& m, std::span<const double> phi,
     limit(m.face_neighbour(f), m.face_centroid(f));
   });
   for (Index f = ni; f < m.n_faces(); ++f) limit(m.face_owner(f), m.face_centroid(f));
-  for (Index c = 0; c < nc; ++c) gradient[c] *= psi[c];
+  for_cells(m, cells, [&](Index c) { gradient[c] *= psi[c]; });
 }
 
 }  // namespace flapsim::cfd::fvm

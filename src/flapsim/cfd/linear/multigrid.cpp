@@ -97,6 +97,11 @@ void AgglomerationMultigrid::exchange(int level, Eigen::Ref<Vector> v) const {
   parallel::all_gather_in_place({v.data(), static_cast<std::size_t>(v.size())}, levels_[level].rank_start);
 }
 
+void AgglomerationMultigrid::exchange_halo(int level, Eigen::Ref<Vector> v) const {
+  const Level& lv = levels_[level];
+  lv.halo->exchange_rows({v.data(), static_cast<std::size_t>(v.size())}, lv.rank_start[static_cast<std::size_t>(rank_)]);
+}
+
 int AgglomerationMultigrid::rows(int level) const {
   return static_cast<int>(matrix(level).rows());
 }
@@ -155,6 +160,24 @@ void AgglomerationMultigrid::build_hierarchy(const CsrMatrix& a) {
         first_replicated_ = l;
         break;
       }
+    // The split levels' halos: the other ranks' rows that this rank's rows couple to.
+    for (int l = 0; l < first_replicated_; ++l) {
+      Level& lv = levels_[l];
+      const CsrMatrix& m = l == 0 ? a : lv.a;
+      const auto& start = lv.rank_start;
+      std::vector<int> part(static_cast<std::size_t>(m.rows()));
+      for (std::size_t r = 0; r + 1 < start.size(); ++r)
+        std::fill(part.begin() + start[r], part.begin() + start[r + 1], static_cast<int>(r));
+      lv.rows = std::make_shared<const parallel::RowDistribution>(part, static_cast<int>(start.size()) - 1, rank_);
+      const int lo = start[static_cast<std::size_t>(rank_)], hi = start[static_cast<std::size_t>(rank_) + 1];
+      std::vector<int> halo;
+      for (int i = lo; i < hi; ++i)
+        for (int k = m.outerIndexPtr()[i]; k < m.outerIndexPtr()[i + 1]; ++k)
+          if (const int j = m.innerIndexPtr()[k]; j < lo || j >= hi) halo.push_back(j);
+      std::sort(halo.begin(), halo.end());
+      halo.erase(std::unique(halo.begin(), halo.end()), halo.end());
+      lv.halo = std::make_shared<const parallel::HaloExchange>(*lv.rows, halo);
+    }
   }
   for (int l = 0; l < levels(); ++l) {
     Level& lv = levels_[l];
@@ -270,6 +293,7 @@ void AgglomerationMultigrid::smooth(int level, Eigen::Ref<const Vector> b, Eigen
   const int lo = own ? lv.rank_start[static_cast<std::size_t>(rank_)] : 0;
   const int n = own ? lv.rank_start[static_cast<std::size_t>(rank_) + 1] - lo : static_cast<int>(a.rows());
   for (int s = 0; s < sweeps; ++s) {
+    if (own && s > 0) exchange_halo(level, x);  // the neighbours' newest values
     if (settings_.smoother == Smoother::ilu0 && level + 1 < levels()) {
       lv.r = b;
       lv.r.noalias() -= a * x;
@@ -284,7 +308,6 @@ void AgglomerationMultigrid::smooth(int level, Eigen::Ref<const Vector> b, Eigen
       for (int k = start[i]; k < start[i + 1]; ++k) sum -= val[k] * x[col[k]];
       x[i] += sum * lv.inverse_diagonal[i];  // the diagonal term was subtracted with the rest
     }
-    if (own) exchange(level, x);
   }
 }
 
@@ -301,8 +324,10 @@ void AgglomerationMultigrid::cycle_at(int level, Eigen::Ref<const Vector> b, Eig
   Level& lv = levels_[level];
   Level& next = levels_[level + 1];
   smooth(level, b, x, settings_.pre_sweeps, true);
-  // Distributed: this rank's rows only (its agglomerates hold exactly its rows).
+  // Distributed: this rank's rows only (its agglomerates hold exactly its rows), with the
+  // neighbours' values of x after their smoothing.
   const bool own = split(level);
+  if (own) exchange_halo(level, x);
   const int lo = own ? lv.rank_start[static_cast<std::size_t>(rank_)] : 0;
   const int hi = own ? lv.rank_start[static_cast<std::size_t>(rank_) + 1] : static_cast<int>(x.size());
   const CsrMatrix& a = matrix(level);
@@ -315,10 +340,15 @@ void AgglomerationMultigrid::cycle_at(int level, Eigen::Ref<const Vector> b, Eig
   if (own && !split(level + 1)) exchange(level + 1, next.b);  // the levels below run on every rank alike
   next.x.setZero();
   const int visits = settings_.cycle == Cycle::w && level + 2 < levels() ? 2 : 1;
-  for (int v = 0; v < visits; ++v) cycle_at(level + 1, next.b, next.x);
+  for (int v = 0; v < visits; ++v) {
+    if (v > 0 && split(level + 1)) exchange_halo(level + 1, next.x);  // the first visit's last smoothing
+    cycle_at(level + 1, next.b, next.x);
+  }
   const double alpha = settings_.correction_factor;
   for (int i = lo; i < hi; ++i) x[i] += alpha * next.x[lv.coarse_of[static_cast<std::size_t>(i)]];
-  if (own) exchange(level, x);
+  if (own) exchange_halo(level, x);
+  // This rank's rows of x are final after the post-smoothing; the level above reads no other
+  // (its prolongation takes this rank's coarse rows), so no exchange follows it.
   smooth(level, b, x, settings_.post_sweeps, false);
 }
 

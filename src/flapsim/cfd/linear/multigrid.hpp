@@ -17,6 +17,7 @@
 
 #include "flapsim/cfd/linear/ilu0.hpp"
 #include "flapsim/cfd/linear/linear_solver.hpp"
+#include "flapsim/cfd/parallel/halo_exchange.hpp"
 
 namespace flapsim::cfd::linear {
 
@@ -76,6 +77,10 @@ class AgglomerationMultigrid {
     Vector inverse_diagonal, x, b, r;
     Ilu0 ilu;
     std::vector<int> rank_start;  // distributed: each rank's first row (size ranks + 1)
+    // Distributed, the levels smoothed rank by rank: the rows of this level as a distribution
+    // and the exchange of the other ranks' rows that this rank's rows couple to.
+    std::shared_ptr<const parallel::RowDistribution> rows;
+    std::shared_ptr<const parallel::HaloExchange> halo;
   };
   const CsrMatrix& matrix(int level) const { return level == 0 ? *a0_ : levels_[level].a; }
   void build_hierarchy(const CsrMatrix& a);
@@ -84,10 +89,11 @@ class AgglomerationMultigrid {
   bool prepare_level(int level);
   void smooth(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x, int sweeps, bool forward);
   void cycle_at(int level, Eigen::Ref<const Vector> b, Eigen::Ref<Vector> x);
-  /// Distributed: whether `level` is smoothed rank by rank, this rank's rows of it, and the
-  /// exchange that gives every rank every rank's values of a level's vector.
+  /// Distributed: whether `level` is smoothed rank by rank; the exchange that gives every rank
+  /// every rank's values of a level's vector, and the one that gives it those its rows couple to.
   bool split(int level) const { return !row_start_.empty() && level < first_replicated_; }
   void exchange(int level, Eigen::Ref<Vector> v) const;
+  void exchange_halo(int level, Eigen::Ref<Vector> v) const;
 
   /// Row scales for the interpolation rows (1 elsewhere); false when none differs from 1.
   bool scale_interpolation_rows(const CsrMatrix& a);

@@ -76,10 +76,22 @@ void HaloExchange::exchange(std::span<double> values) const {
                             halo_.size()));
   if (recv_ranks_.empty() && send_ranks_.empty()) return;
   for (std::size_t i = 0; i < send_local_.size(); ++i) send_buffer_[i] = values[static_cast<std::size_t>(send_local_[i])];
+  transfer(values.data() + n_owned_);
+}
+
+void HaloExchange::exchange_rows(std::span<double> all, int first) const {
+  if (recv_ranks_.empty() && send_ranks_.empty()) return;
+  for (std::size_t i = 0; i < send_local_.size(); ++i)
+    send_buffer_[i] = all[static_cast<std::size_t>(first + send_local_[i])];
+  recv_buffer_.resize(halo_.size());
+  transfer(recv_buffer_.data());
+  for (std::size_t i = 0; i < halo_.size(); ++i) all[static_cast<std::size_t>(halo_[i])] = recv_buffer_[i];
+}
+
+void HaloExchange::transfer(double* halo) const {
   static_assert(sizeof(MPI_Request) == sizeof(void*));
   requests_.assign(recv_ranks_.size() + send_ranks_.size(), nullptr);
   auto* requests = reinterpret_cast<MPI_Request*>(requests_.data());
-  double* halo = values.data() + n_owned_;
   for (std::size_t i = 0; i < recv_ranks_.size(); ++i)
     check(MPI_Irecv(halo + recv_start_[i], recv_start_[i + 1] - recv_start_[i], MPI_DOUBLE, recv_ranks_[i], 7,
                     MPI_COMM_WORLD, &requests[i]),

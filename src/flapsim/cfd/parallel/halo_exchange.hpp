@@ -28,6 +28,10 @@ class HaloExchange {
 
   /// Fills values[n_owned ..] (the halo part) from the owners' values[0 .. n_owned). Collective.
   void exchange(std::span<double> values) const;
+  /// The same on a vector of all cells (cell order), where this rank's cells are the rows
+  /// [first, first + n_owned) (a distribution numbered rank after rank): the halo cells' entries
+  /// are filled from their owners. Collective.
+  void exchange_rows(std::span<double> all, int first) const;
 
  private:
   int n_owned_ = 0;
@@ -35,7 +39,9 @@ class HaloExchange {
   std::vector<int> recv_ranks_, recv_start_;  // halo_[recv_start_[i] ..) comes from recv_ranks_[i]
   std::vector<int> send_ranks_, send_start_;  // send_local_[send_start_[i] ..) goes to send_ranks_[i]
   std::vector<int> send_local_;               // owned positions to send
-  mutable std::vector<double> send_buffer_;
+  mutable std::vector<double> send_buffer_, recv_buffer_;
+  /// Sends send_buffer_ and receives into `halo` (n_halo() values).
+  void transfer(double* halo) const;
   mutable std::vector<void*> requests_;  // MPI_Request storage (an opaque pointer in Open MPI)
 };
 
