@@ -66,6 +66,8 @@ struct FlowSolver::Work {
   linear::Vector residual;
   linear::Vector row_sum;
   linear::Vector ones;
+  std::vector<Vec3> limited[3];  // linear-upwind's limited gradients
+  FlowState backup;              // advance(): the state before the step
   linear::Vector pc_rhs;
   std::vector<double> component[3];           // u_k per cell
   std::vector<double> boundary_component[3];  // u_k per boundary face
@@ -1016,7 +1018,7 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
     }
   }
   // Limited gradients for the linear-upwind scheme (a copy: the unlimited ones serve diffusion).
-  std::vector<Vec3> limited[3];
+  std::vector<Vec3>* limited = w.limited;  // kept in Work: no allocation per outer iteration
   if (disc.convection == ConvectionScheme::linear_upwind)
     for (int k = 0; k < dim; ++k) {
       limited[k] = w.grad_u[k];
@@ -1314,7 +1316,9 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
   require_coupling();
   const mesh::Mesh& m = mesh_;
   Work& w = *work_;
-  const FlowState backup = s;
+  // The state to return to if the step fails, kept in Work (its storage is reused every step).
+  FlowState& backup = w.backup;
+  backup = s;
 
   // Previous levels.
   s.velocity_old[1].swap(s.velocity_old[0]);
