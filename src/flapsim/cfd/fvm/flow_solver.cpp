@@ -1337,7 +1337,7 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
     if (motion->swept_volumes.size() != static_cast<std::size_t>(m.n_faces()))
       throw ConfigError(fmt::format("grid motion: {} swept volumes for {} faces",
                                     motion->swept_volumes.size(), m.n_faces()));
-    geometry_ = FvGeometry::build(m, model_.discretisation.skewness_limit);
+    FvGeometry::rebuild(m, model_.discretisation.skewness_limit, geometry_);
     if (motion->face_velocity.size() != static_cast<std::size_t>(m.n_faces()))
       throw ConfigError(fmt::format("grid motion: {} face velocities for {} faces",
                                     motion->face_velocity.size(), m.n_faces()));

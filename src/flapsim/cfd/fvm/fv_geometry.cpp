@@ -16,7 +16,13 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m) {
 
 FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
   FvGeometry g;
+  rebuild(m, skewness_limit, g);
+  return g;
+}
+
+void FvGeometry::rebuild(const mesh::Mesh& m, double skewness_limit, FvGeometry& g) {
   g.dimension = m.dimension();
+  g.skewness_limited_faces = 0;
   const Index nf = m.n_faces();
   const Index nc = m.n_cells();
   g.normal.resize(nf);
@@ -26,7 +32,9 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
   g.r_e_prime_e.assign(nf, Vec3::Zero());
   g.t_owner.resize(nf);
   g.t_neighbour.assign(nf, Vec3::Zero());
-  std::vector<Mat3> lsq(static_cast<std::size_t>(nc), Mat3::Zero());
+  // The least-squares normal matrices are summed in lsq_inverse and inverted in place below.
+  std::vector<Mat3>& lsq = g.lsq_inverse;
+  lsq.assign(static_cast<std::size_t>(nc), Mat3::Zero());
   double worst_cos = 1.0;
   for (Index f = 0; f < nf; ++f) {
     const Vec3& s = m.face_area_vector(f);
@@ -79,7 +87,6 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
       ++g.skewness_limited_faces;
     }
   }
-  g.lsq_inverse.resize(static_cast<std::size_t>(nc));
   for (Index c = 0; c < nc; ++c) {
     Mat3 a = lsq[c];
     // A 2D mesh has no extent in z: the identity there keeps the matrix invertible and the
@@ -87,7 +94,6 @@ FvGeometry FvGeometry::build(const mesh::Mesh& m, double skewness_limit) {
     if (g.dimension == 2) a(2, 2) = 1.0;
     g.lsq_inverse[c] = a.inverse();
   }
-  return g;
 }
 
 double max_skewness(const mesh::Mesh& m, const FvGeometry& g) {

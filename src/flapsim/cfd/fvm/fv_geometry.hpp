@@ -41,6 +41,8 @@ struct FvGeometry {
   /// converging and SIMPLE diverges with it. Where a cell's gain exceeds the limit, its faces'
   /// r_e'e are scaled down to meet it (the smaller factor of a face's two cells); cells below
   /// it, and regular or mildly skewed meshes, keep the exact (4.17). Infinity: no limit.
+  /// The same into `g`, whose storage is reused (a moving grid's every step: no allocation).
+  static void rebuild(const mesh::Mesh& mesh, double skewness_limit, FvGeometry& g);
   static FvGeometry build(const mesh::Mesh& mesh, double skewness_limit);
   /// Without a skewness limit.
   static FvGeometry build(const mesh::Mesh& mesh);
