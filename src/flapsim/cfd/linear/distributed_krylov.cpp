@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "flapsim/cfd/linear/bicgstab_loop.hpp"
 #include "flapsim/cfd/linear/solve_start.hpp"
 #include "flapsim/cfd/parallel/communicator.hpp"
 #include "flapsim/core/error.hpp"
@@ -13,8 +14,6 @@
 namespace flapsim::cfd::linear {
 
 namespace {
-
-constexpr double epsilon = std::numeric_limits<double>::epsilon();
 
 // A CSR matrix from its arrays (rows sorted by column).
 CsrMatrix csr_from(int rows, int cols, const std::vector<int>& start, const std::vector<int>& column) {
@@ -254,90 +253,33 @@ SolveStats DistributedKrylovSolver::solve(const CsrMatrix& a, const Vector& b, V
   r_ = b_ - t_;
   bicgstab(start.target, stats);
   rows_->gather({x_.data(), static_cast<std::size_t>(x_.size())}, x);
-  // The claim is checked on the rows of the system, alike on every rank.
+  if (confirmed_) return stats;  // the true residual over the ranks' rows, checked in the loop
   stats.final_residual = distributed_residual_norm(a, b, x, owned);
   stats.converged = stats.final_residual <= start.target;
   return stats;
 }
 
-// KrylovSolver::bicgstab (krylov.cpp) with the rank's rows, global inner products and the
-// halo exchanged before each product with A. r_ holds b - A x0 on entry.
+// BiCGStab (bicgstab_loop.hpp) on the rank's rows: global inner products, the halo exchanged
+// before each product with A. r_ holds b - A x0 on entry.
 void DistributedKrylovSolver::bicgstab(double target, SolveStats& s) {
-  double r_norm = s.initial_residual;
-  double r_hat_norm = r_norm;
-  double rho = 1.0, alpha = 1.0, omega = 1.0;
-  bool restart = true;
-  bool failed = false;
-  auto confirmed = [&] {
-    multiply(x_, t_);
-    r_ = b_ - t_;
-    r_norm = std::sqrt(dot(r_, r_));
-    if (!std::isfinite(r_norm)) failed = true;
-    restart = true;
-    return r_norm <= target;
-  };
-  while (s.iterations < settings_.max_iterations && !failed) {
-    if (restart) {
-      r_hat_ = r_;
-      r_hat_norm = r_norm;
-      rho = r_norm * r_norm;
-      p_ = r_;
-    } else {
-      const double rho_new = dot(r_hat_, r_);
-      if (!std::isfinite(rho_new)) break;
-      if (std::abs(rho_new) <= epsilon * r_hat_norm * r_norm) {
-        restart = true;
-        continue;
-      }
-      const double beta = (rho_new / rho) * (alpha / omega);
-      p_ = r_ + beta * (p_ - omega * v_);
-      rho = rho_new;
+  struct Ops {
+    DistributedKrylovSolver& k;
+    void apply(const Vector& in, Vector& out) const { k.multiply(in, out); }
+    void precondition(const Vector& in, Vector& out) const { k.precondition(in, out); }
+    double dot(const Vector& u, const Vector& v) const { return k.dot(u, v); }
+    std::pair<double, double> dots(const Vector& t, const Vector& r) const {
+      double sums[2] = {t.squaredNorm(), t.dot(r)};
+      parallel::all_sum(sums);
+      return {sums[0], sums[1]};
     }
-    const bool restarted = restart;
-    restart = false;
-    ++s.iterations;
-    precondition(p_, p_hat_);
-    multiply(p_hat_, v_);
-    const double r_hat_v = dot(r_hat_, v_);
-    if (!std::isfinite(r_hat_v) || r_hat_v == 0.0) {
-      if (restarted || !std::isfinite(r_hat_v)) break;
-      restart = true;
-      continue;
+    double true_residual() const {
+      k.multiply(k.x_, k.t_);
+      k.r_ = k.b_ - k.t_;
+      return std::sqrt(k.dot(k.r_, k.r_));
     }
-    alpha = rho / r_hat_v;
-    if (!std::isfinite(alpha)) break;
-    r_.noalias() -= alpha * v_;
-    precondition(r_, s_hat_);
-    multiply(s_hat_, t_);
-    double sums[2] = {t_.squaredNorm(), t_.dot(r_)};
-    parallel::all_sum(sums);
-    const double tt = sums[0];
-    if (!std::isfinite(tt)) {
-      x_.noalias() += alpha * p_hat_;
-      break;
-    }
-    if (tt == 0.0) {
-      x_.noalias() += alpha * p_hat_;
-      r_norm = std::sqrt(dot(r_, r_));
-      if (r_norm <= target && confirmed()) return;
-      restart = true;
-      continue;
-    }
-    omega = sums[1] / tt;
-    if (!std::isfinite(omega)) {
-      x_.noalias() += alpha * p_hat_;
-      break;
-    }
-    x_.noalias() += alpha * p_hat_ + omega * s_hat_;
-    r_.noalias() -= omega * t_;
-    r_norm = std::sqrt(dot(r_, r_));
-    if (!std::isfinite(r_norm)) break;
-    if (r_norm <= target) {
-      if (confirmed()) return;
-      continue;
-    }
-    if (omega == 0.0) restart = true;
-  }
+  } ops{*this};
+  confirmed_ = detail::bicgstab_loop(ops, {x_, r_, r_hat_, p_, p_hat_, v_, s_hat_, t_}, settings_.max_iterations,
+                                     target, s);
 }
 
 }  // namespace flapsim::cfd::linear

@@ -65,7 +65,8 @@ class DistributedKrylovSolver final : public LinearSolver {
   std::unique_ptr<AgglomerationMultigrid> multigrid_;
   bool structure_stale_ = true;
   Vector inverse_diagonal_;
-  Vector b_, x_, r_, r_hat_, p_, p_hat_, v_, s_hat_, t_, with_halo_, full_r_;
+  Vector b_, x_, r_, r_hat_, p_, p_hat_, v_, s_hat_, t_, with_halo_;
+  bool confirmed_ = false;  // the last iteration ended on a confirmed true residual
 };
 
 }  // namespace flapsim::cfd::linear

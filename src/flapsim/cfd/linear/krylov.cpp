@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "flapsim/cfd/linear/bicgstab_loop.hpp"
 #include "flapsim/cfd/linear/solve_start.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -101,91 +102,23 @@ SolveStats KrylovSolver::solve(const CsrMatrix& a, const Vector& b, Vector& x) {
   return stats;
 }
 
-// Right-preconditioned BiCGStab (van der Vorst 1992; Saad, Iterative Methods, Alg. 7.7 with
-// M^-1 applied to p and s). r_ holds b - A x0 on entry.
+// Right-preconditioned BiCGStab (bicgstab_loop.hpp), on the whole system. r_ holds b - A x0 on
+// entry.
 void KrylovSolver::bicgstab(const CsrMatrix& a, const Vector& b, Vector& x, double target,
                             SolveStats& s) {
-  double r_norm = s.initial_residual;
-  double r_hat_norm = r_norm;
-  double rho = 1.0, alpha = 1.0, omega = 1.0;
-  bool restart = true;  // shadow residual r_hat = r and p = r: at the start and after a breakdown
-  // The recursive residual only proposes convergence; b - A x decides. When they disagree (lost
-  // accuracy), iterate on from the true residual.
-  bool failed = false;
-  auto confirmed = [&] {
-    s.final_residual = residual_norm(a, b, x, r_);
-    r_norm = s.final_residual;
-    if (!finite(r_norm)) failed = true;
-    s.converged = r_norm <= target;
-    restart = true;
-    return s.converged;
-  };
-  while (s.iterations < settings_.max_iterations && !failed) {
-    if (restart) {
-      r_hat_ = r_;
-      r_hat_norm = r_norm;
-      rho = r_norm * r_norm;
-      p_ = r_;
-    } else {
-      const double rho_new = r_hat_.dot(r_);
-      if (!finite(rho_new)) break;
-      // r (nearly) orthogonal to the shadow residual: beta would be noise. Restart from r (as
-      // Eigen's BiCGSTAB does).
-      if (std::abs(rho_new) <= epsilon * r_hat_norm * r_norm) {
-        restart = true;
-        continue;
-      }
-      const double beta = (rho_new / rho) * (alpha / omega);
-      p_ = r_ + beta * (p_ - omega * v_);
-      rho = rho_new;
-    }
-    const bool restarted = restart;
-    restart = false;
-    ++s.iterations;
-    precondition(p_, p_hat_);
-    v_.noalias() = a * p_hat_;
-    const double r_hat_v = r_hat_.dot(v_);
-    if (!finite(r_hat_v) || r_hat_v == 0.0) {
-      // alpha undefined. Right after a restart there is nothing left to try.
-      if (restarted || !finite(r_hat_v)) break;
-      restart = true;
-      continue;
-    }
-    alpha = rho / r_hat_v;
-    if (!finite(alpha)) break;
-    // s = r - alpha v, in r_. Its norm is not checked (one reduction per iteration, 4% of the
-    // time on the benchmark grids, for half an iteration saved now and then), as in Eigen's and
-    // hypre's BiCGSTAB; only s = 0 exactly (t = 0 below) ends the iteration half-way.
-    r_.noalias() -= alpha * v_;
-    precondition(r_, s_hat_);
-    t_.noalias() = a * s_hat_;
-    const double tt = t_.squaredNorm();
-    if (!finite(tt)) {
-      x.noalias() += alpha * p_hat_;  // the half step is still good
-      break;
-    }
-    if (tt == 0.0) {  // A M^-1 s = 0: s = 0 (converged half-way), or omega undefined: restart
-      x.noalias() += alpha * p_hat_;
-      r_norm = r_.norm();
-      if (r_norm <= target && confirmed()) return;
-      restart = true;
-      continue;
-    }
-    omega = t_.dot(r_) / tt;
-    if (!finite(omega)) {
-      x.noalias() += alpha * p_hat_;  // the half step is still good
-      break;
-    }
-    x.noalias() += alpha * p_hat_ + omega * s_hat_;
-    r_.noalias() -= omega * t_;
-    r_norm = r_.norm();
-    if (!finite(r_norm)) break;
-    if (r_norm <= target) {
-      if (confirmed()) return;
-      continue;
-    }
-    if (omega == 0.0) restart = true;  // stagnation: the next beta would divide by omega
-  }
+  struct Ops {
+    KrylovSolver& k;
+    const CsrMatrix& a;
+    const Vector& b;
+    Vector& x;
+    void apply(const Vector& in, Vector& out) const { out.noalias() = a * in; }
+    void precondition(const Vector& in, Vector& out) const { k.precondition(in, out); }
+    double dot(const Vector& u, const Vector& v) const { return u.dot(v); }
+    std::pair<double, double> dots(const Vector& t, const Vector& r) const { return {t.squaredNorm(), t.dot(r)}; }
+    double true_residual() const { return residual_norm(a, b, x, k.r_); }
+  } ops{*this, a, b, x};
+  if (detail::bicgstab_loop(ops, {x, r_, r_hat_, p_, p_hat_, v_, s_hat_, t_}, settings_.max_iterations, target, s))
+    return;
   s.final_residual = residual_norm(a, b, x, r_);
   s.converged = s.final_residual <= target;
 }

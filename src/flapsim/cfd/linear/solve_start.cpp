@@ -16,31 +16,46 @@ double residual_norm(const CsrMatrix& a, const Vector& b, const Vector& x, Vecto
   return r.norm();
 }
 
-SolveStart start_solve(const LinearSolverSettings& settings, const CsrMatrix& a, const Vector& b,
-                       Vector& x, Vector& r) {
-  if (a.rows() != a.cols() || b.size() != a.rows())
-    throw std::invalid_argument(fmt::format(
-        "linear solve: {}x{} matrix with a right-hand side of {}", a.rows(), a.cols(), b.size()));
-  if (x.size() != b.size()) x.setZero(b.size());
+namespace {
+
+// The target and the cases that need no iteration, once ||b - A x0|| (r0) and ||b||^2 are known;
+// `residual` gives ||b - A x|| for the x it is handed (x = 0 when b = 0).
+template <class Residual>
+SolveStart settle(const LinearSolverSettings& settings, double r0, double b2, Vector& x, Residual&& residual) {
   SolveStart start;
   SolveStats& s = start.stats;
-  s.initial_residual = residual_norm(a, b, x, r);
-  start.target =
-      std::max(settings.relative_tolerance * s.initial_residual, settings.absolute_tolerance);
-  if (b.squaredNorm() == 0.0) {
+  s.initial_residual = r0;
+  start.target = std::max(settings.relative_tolerance * r0, settings.absolute_tolerance);
+  if (b2 == 0.0) {
     x.setZero();
-    s.final_residual = residual_norm(a, b, x, r);  // 0, or NaN for a matrix holding NaN/Inf
+    s.final_residual = residual(x);  // 0, or NaN for a matrix holding NaN/Inf
     s.converged = s.final_residual == 0.0;
     start.finished = true;
-  } else if (!std::isfinite(s.initial_residual)) {
-    s.final_residual = s.initial_residual;
+  } else if (!std::isfinite(r0)) {
+    s.final_residual = r0;
     start.finished = true;
-  } else if (s.initial_residual <= start.target) {
-    s.final_residual = s.initial_residual;
+  } else if (r0 <= start.target) {
+    s.final_residual = r0;
     s.converged = true;
     start.finished = true;
   }
   return start;
+}
+
+void check_sizes(const CsrMatrix& a, const Vector& b, Vector& x) {
+  if (a.rows() != a.cols() || b.size() != a.rows())
+    throw std::invalid_argument(fmt::format(
+        "linear solve: {}x{} matrix with a right-hand side of {}", a.rows(), a.cols(), b.size()));
+  if (x.size() != b.size()) x.setZero(b.size());
+}
+
+}  // namespace
+
+SolveStart start_solve(const LinearSolverSettings& settings, const CsrMatrix& a, const Vector& b,
+                       Vector& x, Vector& r) {
+  check_sizes(a, b, x);
+  const double r0 = residual_norm(a, b, x, r);
+  return settle(settings, r0, b.squaredNorm(), x, [&](const Vector& x0) { return residual_norm(a, b, x0, r); });
 }
 
 namespace {
@@ -68,29 +83,10 @@ double distributed_residual_norm(const CsrMatrix& a, const Vector& b, const Vect
 
 SolveStart start_distributed_solve(const LinearSolverSettings& settings, const CsrMatrix& a, const Vector& b,
                                    Vector& x, std::span<const int> owned) {
-  if (a.rows() != a.cols() || b.size() != a.rows())
-    throw std::invalid_argument(fmt::format(
-        "linear solve: {}x{} matrix with a right-hand side of {}", a.rows(), a.cols(), b.size()));
-  if (x.size() != b.size()) x.setZero(b.size());
-  SolveStart start;
-  SolveStats& s = start.stats;
+  check_sizes(a, b, x);
   const auto [r2, b2] = distributed_squares(a, b, x, owned);
-  s.initial_residual = std::sqrt(r2);
-  start.target = std::max(settings.relative_tolerance * s.initial_residual, settings.absolute_tolerance);
-  if (b2 == 0.0) {
-    x.setZero();
-    s.final_residual = distributed_residual_norm(a, b, x, owned);
-    s.converged = s.final_residual == 0.0;
-    start.finished = true;
-  } else if (!std::isfinite(s.initial_residual)) {
-    s.final_residual = s.initial_residual;
-    start.finished = true;
-  } else if (s.initial_residual <= start.target) {
-    s.final_residual = s.initial_residual;
-    s.converged = true;
-    start.finished = true;
-  }
-  return start;
+  return settle(settings, std::sqrt(r2), b2, x,
+                [&](const Vector& x0) { return distributed_residual_norm(a, b, x0, owned); });
 }
 
 }  // namespace flapsim::cfd::linear
