@@ -493,6 +493,10 @@ flapsim_cli_test(cfd_two_ranks_with_hypre_give_the_one_rank_forces 0 [[^$]]
   --stdout [[1 and 2 ranks agree]]
   -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@ 1e-4 ${COARSE_MOVING_CYLINDER}
      --set time.end=2.5s --set solver.pressure_solver.preconditioner=amg)
+flapsim_cli_test(cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse 0 [[^$]]
+  --stdout [[1 and 2 ranks agree]]
+  -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/elliptic_wing_2d.yaml @TMP@ 1e-4 --set time.end=0.03s
+     --set solver.first_step_outer_iterations=20)
 flapsim_cli_test(cfd_two_ranks_restart_equals_the_uninterrupted_two_rank_run 0 [[^$]]
   -- env "LAUNCH=${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 2"
      bash ${RESTART_SCRIPT} equal ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
@@ -522,6 +526,7 @@ set_tests_properties(cli.cfd_two_ranks_give_the_one_rank_fields_of_a_steady_cavi
   cli.cfd_two_ranks_give_the_one_rank_forces_of_the_moving_overset_cylinder
   cli.cfd_two_ranks_with_hypre_give_the_one_rank_forces cli.cfd_more_ranks_than_cells_are_named
   cli.cfd_two_ranks_restart_equals_the_uninterrupted_two_rank_run
+  cli.cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse
   cli.cfd_two_ranks_diverging_stop_with_one_message_and_keep_the_results
   cli.cfd_a_rank_failing_alone_ends_the_job_naming_its_rank
   cli.cfd_multigrid_alone_on_two_ranks_names_the_key_and_the_alternative
