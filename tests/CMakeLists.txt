@@ -71,7 +71,9 @@ target_link_libraries(flapsim_cfd_two_ranks_tests PRIVATE flapsim flapsim_cfd fl
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
 add_test(NAME cfd_parallel.two_ranks
   COMMAND ${MPIEXEC_PROGRAM} --oversubscribe --allow-run-as-root -np 2 $<TARGET_FILE:flapsim_cfd_two_ranks_tests>)
-set_tests_properties(cfd_parallel.two_ranks PROPERTIES LABELS cfd_parallel PROCESSORS 2 TIMEOUT 120)
+set_tests_properties(cfd_parallel.two_ranks PROPERTIES LABELS cfd_parallel PROCESSORS 2 TIMEOUT 120
+  # Sanitizer builds: see tests/lsan.supp (Open MPI's event-loop thread under mpirun).
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0")
 # Flow solver against published benchmarks (Ghia et al. 1982, Schaefer & Turek 1996): the long runs.
 add_executable(flapsim_cfd_validation_tests validation/test_flow_validation.cpp)
 target_link_libraries(flapsim_cfd_validation_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)

@@ -497,6 +497,10 @@ flapsim_cli_test(cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse 0 
   --stdout [[1 and 2 ranks agree]]
   -- bash ${PARALLEL_SCRIPT} ${FLAPSIM} ${CFD}/elliptic_wing_2d.yaml @TMP@ 1e-4 --set time.end=0.03s
      --set solver.first_step_outer_iterations=20)
+# Three nested moving blocks: the moving cylinder's code path with one more level; 40 s under the
+# sanitizers, so in the Release phase only (label cfd_validation).
+set_tests_properties(cli.cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse PROPERTIES
+  LABELS "cli;cfd_validation")
 flapsim_cli_test(cfd_two_ranks_restart_equals_the_uninterrupted_two_rank_run 0 [[^$]]
   -- env "LAUNCH=${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 2"
      bash ${RESTART_SCRIPT} equal ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
@@ -530,4 +534,7 @@ set_tests_properties(cli.cfd_two_ranks_give_the_one_rank_fields_of_a_steady_cavi
   cli.cfd_two_ranks_diverging_stop_with_one_message_and_keep_the_results
   cli.cfd_a_rank_failing_alone_ends_the_job_naming_its_rank
   cli.cfd_multigrid_alone_on_two_ranks_names_the_key_and_the_alternative
-  cli.fsi_on_two_ranks_is_refused_naming_what_runs_in_parallel PROPERTIES PROCESSORS 2)
+  cli.fsi_on_two_ranks_is_refused_naming_what_runs_in_parallel PROPERTIES PROCESSORS 2
+  # Sanitizer builds: Open MPI's PMIx event-loop thread under mpirun leaves 32 bytes whose only
+  # named frame (libevent, tests/lsan.supp) the fast unwinder does not record.
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0")

@@ -21,14 +21,24 @@ void check(int code, const char* what) {
 
 // The communicator of all_reached_within(): created with the first call of any function here
 // (MPI_Comm_dup is collective, so every rank must make it at the same point: at start-up).
+MPI_Comm comm_for_errors = MPI_COMM_NULL;
+
+// Registered with std::atexit after ensure_mpi()'s MPI_Finalize, so it runs before it.
+void free_error_comm() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  if (!finalised && comm_for_errors != MPI_COMM_NULL) MPI_Comm_free(&comm_for_errors);
+}
+
 MPI_Comm error_comm() {
-  static MPI_Comm comm = [] {
+  static const bool created = [] {
     linear::ensure_mpi();
-    MPI_Comm c = MPI_COMM_NULL;
-    check(MPI_Comm_dup(MPI_COMM_WORLD, &c), "Comm_dup");
-    return c;
+    check(MPI_Comm_dup(MPI_COMM_WORLD, &comm_for_errors), "Comm_dup");
+    std::atexit(free_error_comm);
+    return true;
   }();
-  return comm;
+  (void)created;
+  return comm_for_errors;
 }
 
 }  // namespace
