@@ -501,9 +501,15 @@ flapsim_cli_test(cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse 0 
 # sanitizers, so in the Release phase only (label cfd_validation).
 set_tests_properties(cli.cfd_two_ranks_give_the_one_rank_forces_of_the_nested_ellipse PROPERTIES
   LABELS "cli;cfd_validation")
+# The same for the BoomerAMG comparison and the 2-rank restart (17 s and 36 s under the
+# sanitizers): the distributed hypre solver and the face gathering run there in
+# cfd_parallel.two_ranks and the 2-rank comparisons.
+set_tests_properties(cli.cfd_two_ranks_with_hypre_give_the_one_rank_forces PROPERTIES LABELS "cli;cfd_validation")
 flapsim_cli_test(cfd_two_ranks_restart_equals_the_uninterrupted_two_rank_run 0 [[^$]]
   -- env "LAUNCH=${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 2"
      bash ${RESTART_SCRIPT} equal ${FLAPSIM} ${CFD}/moving_cylinder.yaml @TMP@)
+set_tests_properties(cli.cfd_two_ranks_restart_equals_the_uninterrupted_two_rank_run PROPERTIES
+  LABELS "cli;cfd_validation")
 flapsim_cli_test(cfd_more_ranks_than_cells_are_named 1 [[^flapsim: error: 3 ranks for 2 cells]]
   --check [[test $(grep -c 'flapsim: error' @TMP@/.stderr) -eq 1]]
   -- ${MPIRUN_PROGRAM} --oversubscribe --allow-run-as-root -np 3 ${FLAPSIM} cfd ${CFD}/cavity_re100.yaml
