@@ -104,12 +104,12 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&), 
   // Several ranks: rank 0 speaks for all when all failed; a rank that failed alone speaks for
   // itself and ends the job.
   if (rank != 0) spdlog::set_level(spdlog::level::off);  // rank 0 logs for the job
-  const auto fail = [&](int status, const char* format, const char* what) {
+  // `kind`: "error: ", "internal error: " or "" (an interrupted run).
+  const auto fail = [&](int status, const char* kind, const char* what) {
     const bool all = ranks == 1 || parallel->all_failed();
     if (rank == 0 || !all) {
-      std::string message = fmt::format(fmt::runtime(format), what);
-      if (ranks > 1 && !all) message.replace(message.find("flapsim: "), 9, fmt::format("flapsim: rank {} of {}: ", rank, ranks));
-      std::fputs(message.c_str(), stderr);
+      const std::string who = ranks > 1 && !all ? fmt::format("rank {} of {}: ", rank, ranks) : "";
+      std::fputs(fmt::format("\nflapsim: {}{}{}\n", who, kind, what).c_str(), stderr);
       std::fflush(stderr);
     }
     if (!all) parallel->abort(status);
@@ -127,11 +127,11 @@ int run_app(int argc, char** argv, void (*register_linked_cfd_tier)(CLI::App&), 
     if (rank != 0) return e.get_exit_code();
     return app.exit(e);
   } catch (const InterruptedError& e) {
-    return fail(130, "\nflapsim: {}\n", e.what());  // 130: the shell's code for a run stopped by SIGINT
+    return fail(130, "", e.what());  // 130: the shell's code for a run stopped by SIGINT
   } catch (const Error& e) {
-    return fail(1, "\nflapsim: error: {}\n", e.what());
+    return fail(1, "error: ", e.what());
   } catch (const std::exception& e) {
-    return fail(2, "\nflapsim: internal error: {}\n", e.what());
+    return fail(2, "internal error: ", e.what());
   }
   return 0;
 }

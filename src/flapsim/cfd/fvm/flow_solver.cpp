@@ -65,7 +65,6 @@ struct FlowSolver::Work {
   linear::Vector pc;   // pressure correction p'
   linear::Vector residual;
   linear::Vector row_sum;
-  linear::Vector ones;
   std::vector<Vec3> limited[3];  // linear-upwind's limited gradients
   FlowState backup;              // advance(): the state before the step
   linear::Vector pc_rhs;
@@ -132,10 +131,7 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
     if (t == BcType::pressure_outlet && patches[i].size > 0) has_fixed_pressure_ = true;
     if (t == BcType::overset && patches[i].size > 0) has_overset_patch_ = true;
   }
-  faces_.resize(static_cast<std::size_t>(m.n_internal_faces()));
-  std::iota(faces_.begin(), faces_.end(), Index{0});
-  cells_.resize(static_cast<std::size_t>(m.n_cells()));
-  std::iota(cells_.begin(), cells_.end(), Index{0});
+  set_work_lists();
   Work& w = *work_;
   w.momentum_solver = linear::make_linear_solver(model_.coupling.momentum_solver);
   w.pressure_solver = linear::make_linear_solver(model_.coupling.pressure_solver);
@@ -149,6 +145,7 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
     w.grad_u[k].assign(nc, Vec3::Zero());
   }
   w.x.resize(static_cast<Eigen::Index>(nc));
+  w.row_sum.setZero(static_cast<Eigen::Index>(nc));
   w.pc.resize(static_cast<Eigen::Index>(nc));
   w.pc_rhs.resize(static_cast<Eigen::Index>(nc));
   w.grad_p.assign(nc, Vec3::Zero());
@@ -178,28 +175,36 @@ void FlowSolver::set_distribution(std::shared_ptr<const parallel::RowDistributio
   if (rows != nullptr && rows->n_cells() != mesh_.n_cells())
     throw ConfigError(fmt::format("flow solver: a distribution of {} cells for a mesh of {}", rows->n_cells(),
                                   mesh_.n_cells()));
-  // The backends of a parallel run are others (hypre for every system).
+  // A parallel run's backends are the distributed ones (make_linear_solver).
   w.momentum_solver = linear::make_linear_solver(model_.coupling.momentum_solver, distributed);
   w.pressure_solver = linear::make_linear_solver(model_.coupling.pressure_solver, distributed);
   for (auto* solver : {w.momentum_solver.get(), w.pressure_solver.get()}) {
     solver->set_distribution(rows);
-    if (!coupling_.empty()) {
-      linear::RowStructure structure;
-      structure.status = coupling_.status;
-      structure.block_start.assign(coupling_.block_offsets.begin(), coupling_.block_offsets.end());
-      solver->set_row_structure(structure);
-    }
+    if (!coupling_.empty()) solver->set_row_structure(row_structure());
   }
   distribution_ = std::move(rows);
+  set_work_lists();
+}
+
+linear::RowStructure FlowSolver::row_structure() const {
+  linear::RowStructure rows;
+  rows.status = coupling_.status;
+  rows.block_start.assign(coupling_.block_offsets.begin(), coupling_.block_offsets.end());
+  return rows;
+}
+
+void FlowSolver::set_work_lists() {
   const Index ni = mesh_.n_internal_faces();
-  faces_.resize(static_cast<std::size_t>(ni));
-  std::iota(faces_.begin(), faces_.end(), Index{0});
   own_.clear();
   face_order_.clear();
-  face_counts_.clear();
-  cells_.resize(static_cast<std::size_t>(mesh_.n_cells()));
-  std::iota(cells_.begin(), cells_.end(), Index{0});
-  if (!distributed) return;
+  face_start_.clear();
+  if (distribution_ == nullptr || distribution_->ranks() == 1) {
+    faces_.resize(static_cast<std::size_t>(ni));
+    std::iota(faces_.begin(), faces_.end(), Index{0});
+    cells_.resize(static_cast<std::size_t>(mesh_.n_cells()));
+    std::iota(cells_.begin(), cells_.end(), Index{0});
+    return;
+  }
   const parallel::RowDistribution& d = *distribution_;
   own_.assign(static_cast<std::size_t>(mesh_.n_cells()), 0);
   for (int c : d.owned_cells()) own_[static_cast<std::size_t>(c)] = 1;
@@ -208,11 +213,12 @@ void FlowSolver::set_distribution(std::shared_ptr<const parallel::RowDistributio
   for (Index f = 0; f < ni; ++f)
     if (own_[static_cast<std::size_t>(mesh_.face_owner(f))] || own_[static_cast<std::size_t>(mesh_.face_neighbour(f))])
       faces_.push_back(f);
-  face_counts_.assign(static_cast<std::size_t>(d.ranks()), 0);
-  for (Index f = 0; f < mesh_.n_faces(); ++f) ++face_counts_[static_cast<std::size_t>(d.owner(mesh_.face_owner(f)))];
+  // Every face (boundary faces too) belongs to the rank of its owner cell: the faces rank after rank.
+  face_start_.assign(static_cast<std::size_t>(d.ranks()) + 1, 0);
+  for (Index f = 0; f < mesh_.n_faces(); ++f) ++face_start_[static_cast<std::size_t>(d.owner(mesh_.face_owner(f))) + 1];
+  std::partial_sum(face_start_.begin(), face_start_.end(), face_start_.begin());
   face_order_.resize(static_cast<std::size_t>(mesh_.n_faces()));
-  std::vector<int> next(static_cast<std::size_t>(d.ranks()), 0);
-  std::exclusive_scan(face_counts_.begin(), face_counts_.end(), next.begin(), 0);
+  std::vector<int> next(face_start_.begin(), face_start_.end() - 1);
   for (Index f = 0; f < mesh_.n_faces(); ++f)
     face_order_[static_cast<std::size_t>(next[static_cast<std::size_t>(d.owner(mesh_.face_owner(f)))]++)] = f;
 }
@@ -228,13 +234,13 @@ void FlowSolver::exchange_cells(std::vector<Vec3>& v) const {
 
 void FlowSolver::exchange_faces(std::vector<double>& v) const {
   if (own_.empty() || v.size() != face_order_.size()) return;
-  const int rank = distribution_->rank();
-  int first = 0;
-  for (int r = 0; r < rank; ++r) first += face_counts_[static_cast<std::size_t>(r)];
-  std::vector<double> mine(static_cast<std::size_t>(face_counts_[static_cast<std::size_t>(rank)]));
-  for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = v[static_cast<std::size_t>(face_order_[first + i])];
+  // This rank's faces are face_order_[face_start_[rank] ..), and the all-gather puts every rank's
+  // where face_start_ says.
+  const auto r = static_cast<std::size_t>(distribution_->rank());
   std::vector<double> all(face_order_.size());
-  parallel::all_gather(mine, face_counts_, all);
+  for (int i = face_start_[r]; i < face_start_[r + 1]; ++i)
+    all[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(face_order_[static_cast<std::size_t>(i)])];
+  parallel::all_gather_in_place(all, face_start_);
   for (std::size_t i = 0; i < all.size(); ++i) v[static_cast<std::size_t>(face_order_[i])] = all[i];
 }
 
@@ -319,9 +325,7 @@ void FlowSolver::set_overset(OversetCoupling coupling, FlowState& s) {
         any = true;
       }
   coupling_ = std::move(coupling);
-  linear::RowStructure rows;
-  rows.status = coupling_.status;
-  rows.block_start.assign(coupling_.block_offsets.begin(), coupling_.block_offsets.end());
+  const linear::RowStructure rows = row_structure();
   if (work_ && work_->momentum_solver) work_->momentum_solver->set_row_structure(rows);
   if (work_ && work_->pressure_solver) work_->pressure_solver->set_row_structure(rows);
   if (any) {
@@ -516,7 +520,7 @@ void FlowSolver::gradient(std::span<const double> phi, std::span<const double> b
   const FvGeometry& g = geometry_;
   // split: this rank's cells only (its faces), then exchanged.
   const std::span<const Index> faces = split ? std::span<const Index>(faces_) : std::span<const Index>{};
-  const std::span<const Index> cells = split && !own_.empty() ? std::span<const Index>(cells_) : std::span<const Index>{};
+  const std::span<const Index> cells = split ? own_cells() : std::span<const Index>{};
   if (model_.discretisation.gradient == GradientScheme::least_squares) {
     least_squares_gradient(m, g, phi, boundary, grad, faces, cells);
     correct_immersed_gradient(phi, immersed, {}, false, grad);
@@ -1143,28 +1147,15 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
 
   // OpenFOAM's normalisation of the residual: ||b - A x||_1 / (||A x - A xbar||_1 + ||b - A xbar||_1),
   // xbar the mean of x, so that the measure does not depend on the field's level or the mesh size.
-  // This rank's rows (all of them serially): the others are partial in a parallel run.
-  const auto product = [&](const linear::CsrMatrix& a, const linear::Vector& x, linear::Vector& y) {
-    const int* start = a.outerIndexPtr();
-    const int* col = a.innerIndexPtr();
-    const double* val = a.valuePtr();
-    if (y.size() != nc) y.resize(nc);
-    if (!own_.empty()) y.setZero();
-    for (const Index c : cells_) {
-      double sum = 0.0;
-      for (int k = start[c]; k < start[c + 1]; ++k) sum += val[k] * x[col[k]];
-      y[c] = sum;
-    }
-  };
-  w.ones.setOnes(nc);
-  product(am.matrix(), w.ones, w.row_sum);
-  // A parallel run's rows are this rank's (the others' are partial here): the norms below are
-  // over its own rows, summed over the ranks.
-  const auto own_rows = [&](linear::Vector& v) {
-    if (!own_.empty())
-      for (Index c = 0; c < nc; ++c)
-        if (!own_[c]) v[c] = 0.0;
-  };
+  // Over this rank's rows (all of them serially): the others are partial in a parallel run.
+  const int* a_start = am.matrix().outerIndexPtr();
+  const int* a_col = am.matrix().innerIndexPtr();
+  const double* a_val = am.matrix().valuePtr();
+  for (const Index c : cells_) {
+    double sum = 0.0;
+    for (int k = a_start[c]; k < a_start[c + 1]; ++k) sum += a_val[k];
+    w.row_sum[c] = sum;
+  }
 
   // Rhie-Chow memory of the under-relaxation (Majumdar 1988): (1 - alpha) (F - ubar . S) of the
   // current iterate, so that the converged face flux does not depend on alpha.
@@ -1184,20 +1175,20 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   const linear::CsrMatrix& a_mat = am.matrix();
   for (int k = 0; k < dim; ++k) {
     for (Index c = 0; c < nc; ++c) w.x[c] = s.velocity[c][k];
-    product(a_mat, w.x, w.residual);
-    w.residual = w.rhs[k] - w.residual;
-    own_rows(w.residual);
     const double mean = w.x.mean();
-    linear::Vector& ax = w.pc_rhs;  // scratch: A x - A xbar and b - A xbar on this rank's rows
-    ax = w.rhs[k] - w.residual - mean * w.row_sum;
-    own_rows(ax);
-    double sums[5] = {ax.lpNorm<1>(), 0.0, w.residual.lpNorm<1>(), w.residual.squaredNorm(), 0.0};
-    ax = w.rhs[k] - mean * w.row_sum;
-    own_rows(ax);
-    sums[1] = ax.lpNorm<1>();
-    ax = w.rhs[k];
-    own_rows(ax);
-    sums[4] = ax.squaredNorm();
+    // ||A x - A xbar||_1, ||b - A xbar||_1, ||b - A x||_1, ||b - A x||_2^2 and ||b||_2^2 over this
+    // rank's rows, then summed over the ranks.
+    double sums[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    for (const Index c : cells_) {
+      double ax = 0.0;
+      for (int j = a_start[c]; j < a_start[c + 1]; ++j) ax += a_val[j] * w.x[a_col[j]];
+      const double b = w.rhs[k][c], r = b - ax, mean_row = mean * w.row_sum[c];
+      sums[0] += std::abs(ax - mean_row);
+      sums[1] += std::abs(b - mean_row);
+      sums[2] += std::abs(r);
+      sums[3] += r * r;
+      sums[4] += b * b;
+    }
     total(sums);
     const double norm = sums[0] + sums[1];
     report.momentum_residual[k] = norm > 0.0 ? sums[2] / norm : 0.0;
@@ -1253,8 +1244,8 @@ IterationReport FlowSolver::outer_iteration(FlowState& s, double dt, bool transi
   }
   for (Index f = ni; f < nf; ++f)
     w.divergence[m.face_owner(f)] += s.boundary_velocity[f - ni].dot(m.face_area_vector(f));
-  for (Index c = 0; c < nc; ++c) {
-    if (!owns(c) || (!coupling_.empty() && !coupling_.active(c))) continue;
+  for (const Index c : cells_) {
+    if (!coupling_.empty() && !coupling_.active(c)) continue;
     const double dv = w.divergence[c] / m.cell_volume(c);
     div2 += dv * dv * m.cell_volume(c);
     vol += m.cell_volume(c);

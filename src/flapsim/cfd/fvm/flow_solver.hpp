@@ -138,12 +138,12 @@ class FlowSolver {
   std::size_t memory_bytes() const;
   std::string linear_solver_names() const;
 
-  /// Runs the linear solves of a parallel run with the rows distributed over the ranks
-  /// (parallel/row_distribution.hpp): the momentum and pressure backends become hypre's, each
-  /// rank solving its rows, and every rank keeps the whole fields (replicated data: each rank
-  /// assembles the whole system, the solutions are gathered). ConfigError for a linear solver
-  /// that runs on one rank only (the agglomeration multigrid) or a distribution of another mesh.
-  /// Null: serial again.
+  /// Runs a parallel run's share of the work (parallel/row_distribution.hpp): this rank assembles
+  /// and solves the rows of its own cells (the distributed backends of make_linear_solver), and
+  /// the values the other ranks read of them (gradients, V/a_P) are exchanged, so every rank keeps
+  /// the whole fields (replicated data, docs/design.md). ConfigError for a linear solver that
+  /// runs on one rank only (the multigrid alone, GMRES with it) or a distribution of another
+  /// mesh. Null: serial again.
   void set_distribution(std::shared_ptr<const parallel::RowDistribution> rows);
   const parallel::RowDistribution* distribution() const { return distribution_.get(); }
   /// A parallel run's face values (fluxes and their histories, the under-relaxation memory) are
@@ -209,7 +209,11 @@ class FlowSolver {
   /// This rank's cells for the gradient functions: empty (all) serially.
   std::span<const Index> own_cells() const { return own_.empty() ? std::span<const Index>{} : std::span<const Index>(cells_); }
   std::vector<Index> face_order_;  // parallel: the faces rank after rank (by their owner cell)
-  std::vector<int> face_counts_;
+  std::vector<int> face_start_;    // and where each rank's begin (size ranks + 1)
+  /// faces_, cells_, own_ and the face order for the current distribution (all serially).
+  void set_work_lists();
+  /// The overset coupling's row status and blocks for the linear solvers.
+  linear::RowStructure row_structure() const;
   bool owns(Index c) const { return own_.empty() || own_[static_cast<std::size_t>(c)]; }
   /// Every rank's values of its own cells, to all ranks (a no-op serially).
   void exchange_cells(std::vector<double>& v) const;

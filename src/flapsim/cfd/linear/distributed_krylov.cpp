@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -81,6 +80,8 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
   local_entry_.clear();
   diagonal_entry_.clear();
   std::vector<std::pair<int, int>> row;  // (local column, entry)
+  // The diagonal block only for the block-Jacobi preconditioners that factor or scale it.
+  const bool block = settings_.preconditioner == Preconditioner::ilu0 || settings_.preconditioner == Preconditioner::jacobi;
   for (int c : owned) {
     row.clear();
     for (int k = a.outerIndexPtr()[c]; k < a.outerIndexPtr()[c + 1]; ++k) {
@@ -93,7 +94,7 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
     for (const auto& [col, k] : row) {
       l_col.push_back(col);
       local_entry_.push_back(k);
-      if (col < nl) {
+      if (block && col < nl) {
         d_col.push_back(col);
         diagonal_entry_.push_back(k);
       }
@@ -124,6 +125,9 @@ void DistributedKrylovSolver::analyse(const CsrMatrix& a) {
     global_ = csr_from(d.n_cells(), d.n_cells(), g_start, g_col);
     full_b_.setZero(d.n_cells());
     full_x_.setZero(d.n_cells());
+    // Where each rank's rows' entries begin: the ranges of the values' all-gather.
+    entry_start_.resize(d.row_start().size());
+    for (std::size_t r = 0; r < d.row_start().size(); ++r) entry_start_[r] = global_.outerIndexPtr()[d.row_start()[r]];
   }
   pattern_start_.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.rows() + 1);
   pattern_column_.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
@@ -142,8 +146,6 @@ void DistributedKrylovSolver::extract(const CsrMatrix& a) {
     const int lo = start[d.row_start()[static_cast<std::size_t>(d.rank())]];
     const int hi = start[d.row_start()[static_cast<std::size_t>(d.rank()) + 1]];
     for (int i = lo; i < hi; ++i) global_.valuePtr()[i] = a.valuePtr()[global_entry_[static_cast<std::size_t>(i)]];
-    entry_start_.resize(d.row_start().size());
-    for (std::size_t r = 0; r < d.row_start().size(); ++r) entry_start_[r] = start[d.row_start()[r]];
     parallel::all_gather_in_place({global_.valuePtr(), static_cast<std::size_t>(global_.nonZeros())}, entry_start_);
   }
   for (std::size_t i = 0; i < local_entry_.size(); ++i) local_.valuePtr()[i] = a.valuePtr()[local_entry_[i]];
