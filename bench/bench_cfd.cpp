@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "flapsim/cfd/flow_case.hpp"
+#include "flapsim/cfd/flow_simulation.hpp"
 #include "flapsim/cfd/fvm/flow_solver.hpp"
 #include "flapsim/cfd/mesh/mesh_union.hpp"
 #include "flapsim/cfd/mesh/motion.hpp"
@@ -89,54 +90,26 @@ BENCHMARK(CavityStep)->Args({128, 2, 1, 1})->Args({128, 3, 1, 1})->Args({256, 2,
     ->Args({128, 1, 0, 2})->Args({256, 1, 0, 2})
     ->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-// One step of the moving cylinder on overset grids: move the block, assemble, advance.
+// One step of the moving cylinder on overset grids through the simulation `flapsim cfd` steps
+// (cfd/flow_simulation): move the block, assemble, advance.
 void MovingOversetStep(benchmark::State& state) {
   FlowCase c = load_flow_case(FLAPSIM_SOURCE_DIR "/cases/cfd/moving_cylinder.yaml", {});
-  std::vector<Mesh> meshes;
-  std::vector<overset::BlockSpec> specs;
-  for (const auto& b : c.blocks) {
-    meshes.push_back(b.mesh);
-    specs.push_back(b.spec);
-  }
-  overset::OversetGrid grid(meshes, specs);
-  const Mesh* ptrs[] = {&meshes[0], &meshes[1]};
-  mesh::MeshUnion join = mesh::mesh_union(ptrs);
-  FlowModel model = c.model;
-  model.boundaries.assign(join.mesh.patches().size(), BoundaryCondition{});
-  for (std::size_t b = 0; b < 2; ++b)
-    for (std::size_t i = 0; i < meshes[b].patches().size(); ++i) {
-      const Index u = join.mesh.find_patch(mesh::union_patch_name(c.blocks[b].name, meshes[b].patches()[i].name));
-      if (u >= 0) model.boundaries[static_cast<std::size_t>(u)] = c.block_boundaries[b][i];
-    }
-  model.coupling.first_step_outer_iterations = model.coupling.max_outer_iterations;
-  use_pressure_solver(model, static_cast<int>(state.range(0)));  // as in CavityStep
-  FlowSolver solver(join.mesh, model);
-  FlowState s = solver.initial_state(Vec3::Zero(), 0.0);
-  overset::Assembly a;
-  grid.assemble(c.assembly, a);
-  solver.set_overset(make_overset_coupling(a, join.cell_offsets), s);
-  const std::vector<Vec3> reference = meshes[1].points();
-  const Index p0 = join.point_offsets[1];
-  double t = 0.0, motion_s = 0.0, flow_s = 0.0;
+  c.model.coupling.first_step_outer_iterations = c.model.coupling.max_outer_iterations;
+  use_pressure_solver(c.model, static_cast<int>(state.range(0)));  // as in CavityStep
+  const double dt = c.time_step;
+  const int outer = c.model.coupling.max_outer_iterations;
+  flapsim::cfd::FlowSimulation sim(std::move(c));
+  double motion_s = 0.0, flow_s = 0.0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    t += c.time_step;
-    const mesh::RigidPose pose = c.blocks[1].motion.pose(t);
-    grid.set_pose(1, pose);
-    std::vector<Vec3> pts = join.mesh.points();
-    for (std::size_t i = 0; i < reference.size(); ++i) pts[p0 + i] = pose.apply(reference[i]);
-    const GridMotion motion = move_mesh(join.mesh, std::move(pts), c.time_step);
-    grid.assemble(c.assembly, a);
-    solver.set_overset(make_overset_coupling(a, join.cell_offsets), s);
-    const auto t1 = std::chrono::steady_clock::now();
-    solver.advance(s, c.time_step, &motion);
-    const auto t2 = std::chrono::steady_clock::now();
-    motion_s += std::chrono::duration<double>(t1 - t0).count();
-    flow_s += std::chrono::duration<double>(t2 - t1).count();
+    const flapsim::cfd::StepReport r = sim.advance(sim.time() + dt, dt);
+    motion_s += r.motion_assembly_seconds;
+    flow_s += r.flow_seconds;
   }
   state.counters["motion_assembly_share"] = motion_s / (motion_s + flow_s);
-  state.counters["cells"] = join.mesh.n_cells();
-  state.counters["outer_iterations"] = model.coupling.max_outer_iterations;
+  state.counters["cells"] = sim.mesh().n_cells();
+  state.counters["outer_iterations"] = outer;
+  state.counters["us_per_cell_step"] = 1e6 * (motion_s + flow_s) / static_cast<double>(state.iterations()) /
+                                       static_cast<double>(sim.mesh().n_cells());
 }
 BENCHMARK(MovingOversetStep)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(20);
 

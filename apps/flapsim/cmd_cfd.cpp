@@ -46,7 +46,8 @@ void register_cfd(CLI::App& app) {
     }
     // Rank 0 reports for a parallel run.
     const bool quiet = args->common.quiet || !cfd::parallel::is_writer();
-    const auto r = cfd::io::run_flow_case(c, dir, [quiet](const std::string& line) {
+    const std::size_t n_blocks = c.blocks.size();
+    const auto r = cfd::io::run_flow_case(std::move(c), dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
     }, {.restart = !args->restart.empty()});
     if (!quiet) {
@@ -68,7 +69,7 @@ void register_cfd(CLI::App& app) {
                      "child's transition_width (about three background cells) or refine its outer cells",
                      r["mesh_quality"]["chained_donors"].get<long>());
       if (r.contains("strouhal")) spdlog::info("Strouhal number {:.4g}", r["strouhal"].get<double>());
-      if (r.contains("motion_assembly_fraction") && c.blocks.size() > 1)
+      if (r.contains("motion_assembly_fraction") && n_blocks > 1)
         spdlog::info("grid motion and overset assembly: {:.1f} % of the run time",
                      100.0 * r["motion_assembly_fraction"].get<double>());
       spdlog::info("{} in {:.3g} s; wrote {}/<block>.pvd, residuals.csv, forces.csv, summary.json",

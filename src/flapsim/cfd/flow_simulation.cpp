@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -30,21 +31,32 @@ Loads express_in(const Loads& l, const mesh::Mat3& R_b0) {
   return Loads{R_b0 * l.pressure, R_b0 * l.viscous, R_b0 * l.moment};
 }
 
-// The parts that need stable addresses: block meshes, their union (the solver holds a reference
-// to it), the overset grid and its assembly, and the solver.
+// The parts that need stable addresses: the union (the solver holds a reference to it), the
+// overset grid and its assembly, and the solver. One copy of each mesh: the union, which the
+// solver works on, and, with several blocks, the overset grid's block meshes (its search
+// structures number cells block by block); a single block is its union.
 struct FlowSimulation::Impl {
-  std::vector<mesh::Mesh> meshes;
-  std::vector<std::vector<Vec3>> reference;
   mesh::MeshUnion join;
   std::unique_ptr<overset::OversetGrid> grid;
+  std::vector<Vec3> reference;  // a single block's nodes as meshed (the grid keeps its blocks')
   overset::Assembly assembly;
   std::unique_ptr<fvm::FlowSolver> solver;
   std::optional<parallel::PartitionQuality> partition;  // a parallel run's
+
+  const mesh::Mesh& block(std::size_t b) const { return grid ? grid->mesh(static_cast<int>(b)) : join.mesh; }
+  std::span<const Vec3> reference_points(std::size_t b) const {
+    return grid ? std::span<const Vec3>(grid->reference_points(static_cast<int>(b))) : std::span<const Vec3>(reference);
+  }
+  // Block b's nodes within the union's.
+  std::span<const Vec3> points_of(std::span<const Vec3> all, std::size_t b) const {
+    return all.subspan(static_cast<std::size_t>(join.point_offsets[b]),
+                       static_cast<std::size_t>(join.point_offsets[b + 1] - join.point_offsets[b]));
+  }
 };
 
-FlowSimulation::FlowSimulation(const FlowCase& c, const std::vector<std::string>& driven,
+FlowSimulation::FlowSimulation(FlowCase c, const std::vector<std::string>& driven,
                                std::span<const BlockPose> initial)
-    : case_(c), impl_(std::make_unique<Impl>()) {
+    : case_(std::move(c)), impl_(std::make_unique<Impl>()) {
   const std::size_t n = case_.blocks.size();
   if (n == 0) throw ConfigError(fmt::format("{}: no blocks", case_.file));
   driven_.assign(n, false);
@@ -64,36 +76,43 @@ FlowSimulation::FlowSimulation(const FlowCase& c, const std::vector<std::string>
   for (std::size_t b = 0; b < n; ++b) moving_ = moving_ || driven_[b] || prescribed_moving(case_.blocks[b]);
   if (steady() && moving_) throw ConfigError(fmt::format("{}: a steady case cannot have moving blocks", case_.file));
 
-  Impl& im = *impl_;
-  for (auto& b : case_.blocks) {
-    im.reference.push_back(b.mesh.points());
-    im.meshes.push_back(std::move(b.mesh));  // the case keeps no second copy
-    b.mesh = mesh::Mesh{};
-  }
-  if (n > 1) {
-    std::vector<mesh::Mesh> copies = im.meshes;
-    std::vector<overset::BlockSpec> specs;
-    for (const auto& b : case_.blocks) specs.push_back(b.spec);
-    im.grid = std::make_unique<overset::OversetGrid>(std::move(copies), std::move(specs));
-  }
   poses_.assign(n, mesh::RigidPose{});
   for (const auto& bp : initial) {
     if (bp.block < 0 || bp.block >= n_blocks() || !driven_[static_cast<std::size_t>(bp.block)])
       throw ConfigError(fmt::format("{}: an initial pose for block {}, which is not driven", case_.file, bp.block));
     poses_[static_cast<std::size_t>(bp.block)] = bp.pose;
   }
-  place_blocks(case_.start_time, {});
-  {
+  Impl& im = *impl_;
+  std::vector<mesh::Mesh> meshes;
+  std::vector<std::vector<mesh::Patch>> block_patches;
+  for (auto& b : case_.blocks) {
+    block_patches.push_back(b.mesh.patches());
+    meshes.push_back(std::exchange(b.mesh, mesh::Mesh{}));  // the case keeps no copy
+  }
+  if (n > 1) {
+    std::vector<overset::BlockSpec> specs;
+    for (const auto& b : case_.blocks) specs.push_back(b.spec);
+    im.grid = std::make_unique<overset::OversetGrid>(std::move(meshes), std::move(specs));
+    place_blocks(case_.start_time, {}, nullptr);
     std::vector<const mesh::Mesh*> ptrs;
-    for (const auto& m : im.meshes) ptrs.push_back(&m);
+    for (std::size_t b = 0; b < n; ++b) ptrs.push_back(&im.grid->mesh(static_cast<int>(b)));
     im.join = mesh::mesh_union(ptrs);
+  } else {
+    if (moving_) im.reference = meshes[0].points();
+    mesh::RigidPose pose;
+    if (placement(0, case_.start_time, {}, pose)) {
+      meshes[0].move_points(mesh::moved_points(im.reference, pose, case_.blocks[0].deformation, case_.start_time));
+      poses_[0] = pose;
+    }
+    const mesh::Mesh* ptr = &meshes[0];
+    im.join = mesh::mesh_union(std::span<const mesh::Mesh* const>(&ptr, 1));
   }
   const mesh::Mesh& m = im.join.mesh;
   fvm::FlowModel model = case_.model;
   // Conditions of the union's patches ("block/patch"), looked up by name.
   model.boundaries.assign(m.patches().size(), fvm::BoundaryCondition{});
   for (std::size_t b = 0; b < n; ++b) {
-    const auto& patches = im.meshes[b].patches();
+    const auto& patches = block_patches[b];
     for (std::size_t i = 0; i < patches.size(); ++i) {
       const Index u = m.find_patch(mesh::union_patch_name(case_.blocks[b].name, patches[i].name));
       if (u < 0) {
@@ -134,7 +153,7 @@ FlowSimulation::~FlowSimulation() = default;
 
 const mesh::Mesh& FlowSimulation::mesh() const { return impl_->join.mesh; }
 const mesh::MeshUnion& FlowSimulation::blocks_union() const { return impl_->join; }
-const mesh::Mesh& FlowSimulation::block_mesh(int b) const { return impl_->meshes[static_cast<std::size_t>(b)]; }
+const mesh::Mesh& FlowSimulation::block_mesh(int b) const { return impl_->block(static_cast<std::size_t>(b)); }
 const fvm::FlowSolver& FlowSimulation::solver() const { return *impl_->solver; }
 bool FlowSimulation::steady() const { return case_.model.discretisation.time == fvm::TimeScheme::steady; }
 
@@ -150,36 +169,45 @@ int FlowSimulation::find_block(const std::string& name) const {
 long FlowSimulation::chained_donors() const { return impl_->grid ? impl_->assembly.chained_donors : 0; }
 
 std::size_t FlowSimulation::mesh_memory_bytes() const {
-  std::size_t bytes = impl_->join.mesh.memory_bytes();
-  for (const auto& bm : impl_->meshes) bytes += bm.memory_bytes();
+  std::size_t bytes = impl_->join.mesh.memory_bytes() + impl_->reference.capacity() * sizeof(Vec3);
   if (impl_->grid) bytes += impl_->grid->memory_bytes() + impl_->assembly.memory_bytes();
   return bytes;
 }
 
+// Where block b is at time t: a driven block at its given pose (or its last one), the others at
+// their prescribed placement. False for a block that never moves.
+bool FlowSimulation::placement(std::size_t b, double t, std::span<const BlockPose> given, mesh::RigidPose& pose) const {
+  const auto& in = case_.blocks[b];
+  if (!driven_[b]) {
+    if (!prescribed_moving(in)) return false;
+    pose = in.motion.pose(t);
+    return true;
+  }
+  pose = poses_[b];
+  bool seen = false;
+  for (const auto& bp : given)
+    if (bp.block == static_cast<int>(b)) pose = bp.pose, seen = true;
+  if (!seen && t > case_.start_time)
+    throw ConfigError(fmt::format("{}: no pose at t = {} s for block '{}', which the dynamics drive", case_.file, t,
+                                  in.name));
+  return true;
+}
+
 // Places every block at time t: driven blocks at their given pose, the others at their
-// prescribed placement (and deformation). The block meshes and the overset grid follow.
-void FlowSimulation::place_blocks(double t, std::span<const BlockPose> given) {
+// prescribed placement (and deformation). The overset grid's blocks move; the union's new
+// nodes go to `union_points` (when given).
+void FlowSimulation::place_blocks(double t, std::span<const BlockPose> given, std::vector<Vec3>* union_points) {
   Impl& im = *impl_;
-  std::vector<bool> seen(case_.blocks.size(), false);
-  for (const auto& bp : given) {
+  for (const auto& bp : given)
     if (bp.block < 0 || bp.block >= n_blocks() || !driven_[static_cast<std::size_t>(bp.block)])
       throw ConfigError(fmt::format("{}: a pose for block {}, which the dynamics do not drive", case_.file, bp.block));
-    seen[static_cast<std::size_t>(bp.block)] = true;
-  }
-  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
+  for (std::size_t b = 0; b < case_.blocks.size(); ++b) {
+    mesh::RigidPose pose;
+    if (!placement(b, t, given, pose)) continue;
     const auto& in = case_.blocks[b];
-    if (driven_[b] && t > case_.start_time && !seen[b])
-      throw ConfigError(fmt::format("{}: no pose at t = {} s for block '{}', which the dynamics drive",
-                                    case_.file, t, in.name));
-    if (!driven_[b] && !prescribed_moving(in)) continue;
-    mesh::RigidPose pose = in.motion.pose(t);
-    if (driven_[b]) {
-      pose = poses_[b];
-      for (const auto& bp : given)
-        if (bp.block == static_cast<int>(b)) pose = bp.pose;
-    }
-    std::vector<Vec3> pts = mesh::moved_points(im.reference[b], pose, in.deformation, t);
-    im.meshes[b].move_points(pts);
+    std::vector<Vec3> pts = mesh::moved_points(im.reference_points(b), pose, in.deformation, t);
+    if (union_points)
+      std::copy(pts.begin(), pts.end(), union_points->begin() + im.join.point_offsets[b]);
     if (im.grid) {
       if (in.deformation) im.grid->deform(static_cast<int>(b), std::move(pts));
       else im.grid->set_pose(static_cast<int>(b), pose);
@@ -200,7 +228,7 @@ void FlowSimulation::update_immersed(const std::vector<mesh::RigidPose>& old_pos
   std::vector<std::pair<Vec3, Vec3>> boxes;
   for (int b : immersed_blocks_) {
     Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
-    for (const Vec3& x : im.meshes[static_cast<std::size_t>(b)].points()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+    for (const Vec3& x : im.block(static_cast<std::size_t>(b)).points()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
     const Vec3 pad = Vec3::Constant(1e-9 * (hi - lo).norm());
     boxes.emplace_back(lo - pad, hi + pad);
   }
@@ -217,7 +245,7 @@ void FlowSimulation::update_immersed(const std::vector<mesh::RigidPose>& old_pos
       double best = INFINITY;
       for (int b : immersed_blocks_) {
         const Index off = im.join.cell_offsets[static_cast<std::size_t>(b)];
-        for (Index cell = 0; cell < im.meshes[static_cast<std::size_t>(b)].n_cells(); ++cell) {
+        for (Index cell = 0; cell < im.block(static_cast<std::size_t>(b)).n_cells(); ++cell) {
           const double d = (m.cell_centroid(off + cell) - x).squaredNorm();
           if (d < best) best = d, owner = b;
         }
@@ -258,22 +286,17 @@ StepReport FlowSimulation::advance(double t_new, double dt, std::span<const Bloc
   if (moving_) {
     const auto t0 = Clock::now();
     const std::vector<mesh::RigidPose> old_poses = poses_;
-    const auto old_block_points = [&] {
-      std::vector<std::vector<Vec3>> p;
-      for (const auto& bm : im.meshes) p.push_back(bm.points());
-      return p;
-    }();
     const std::vector<Vec3> old_union_points = im.join.mesh.points();
     // A refused motion (an inverted cell) or a failed assembly (orphans: a block left its parent)
     // puts the blocks back where they were, so that the simulation is unchanged.
     auto put_back = [&] {
-      for (std::size_t b = 0; b < im.meshes.size(); ++b) {
-        im.meshes[b].move_points(old_block_points[b]);
-        if (im.grid) {
-          if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), old_block_points[b]);
+      if (im.grid)
+        for (std::size_t b = 0; b < case_.blocks.size(); ++b) {
+          if (!driven_[b] && !prescribed_moving(case_.blocks[b])) continue;
+          const auto pts = im.points_of(old_union_points, b);
+          if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), {pts.begin(), pts.end()});
           else im.grid->set_pose(static_cast<int>(b), old_poses[b]);
         }
-      }
       if (im.join.mesh.points() != old_union_points) im.join.mesh.move_points(old_union_points);
       poses_ = old_poses;
       if (im.grid) {
@@ -284,9 +307,8 @@ StepReport FlowSimulation::advance(double t_new, double dt, std::span<const Bloc
       }
     };
     try {
-      place_blocks(t_new, poses);
-      std::vector<Vec3> all;
-      for (const auto& bm : im.meshes) all.insert(all.end(), bm.points().begin(), bm.points().end());
+      std::vector<Vec3> all = old_union_points;
+      place_blocks(t_new, poses, &all);
       motion = fvm::move_mesh(im.join.mesh, std::move(all), dt);
       assemble(old_poses, dt);
     } catch (const MeshError& e) {
@@ -360,8 +382,7 @@ void FlowSimulation::put_blocks(const std::vector<std::vector<Vec3>>& points, co
                                 const std::vector<overset::OversetGrid::RigidPlacement>& placements) {
   Impl& im = *impl_;
   std::vector<Vec3> all;
-  for (std::size_t b = 0; b < im.meshes.size(); ++b) {
-    im.meshes[b].move_points(points[b]);
+  for (std::size_t b = 0; b < points.size(); ++b) {
     if (im.grid) {
       if (case_.blocks[b].deformation) im.grid->deform(static_cast<int>(b), points[b]);
       else im.grid->restore_rigid_placement(static_cast<int>(b), placements[b]);
@@ -380,7 +401,10 @@ FlowSimulation::Restart FlowSimulation::capture(bool with_geometry) {
   r.state = state_;
   r.memory = im.solver->memory();
   if (!with_geometry) r.memory.geometry = fvm::FvGeometry{};  // rebuilt from the placement on resume
-  for (const auto& bm : im.meshes) r.block_points.push_back(bm.points());
+  for (std::size_t b = 0; b < case_.blocks.size(); ++b) {
+    const auto pts = im.points_of(im.join.mesh.points(), b);
+    r.block_points.emplace_back(pts.begin(), pts.end());
+  }
   r.poses = poses_;
   r.immersed_velocity = im.solver->immersed_velocity();
   if (im.grid)
@@ -395,7 +419,7 @@ FlowSimulation::Snapshot FlowSimulation::save() {
 void FlowSimulation::restore(const Snapshot& snap) {
   Impl& im = *impl_;
   const Restart& s = snap.saved;
-  if (s.block_points.size() != im.meshes.size() || s.state.velocity.size() != state_.velocity.size())
+  if (s.block_points.size() != case_.blocks.size() || s.state.velocity.size() != state_.velocity.size())
     throw ConfigError(fmt::format("{}: a snapshot of another simulation", case_.file));
   put_blocks(s.block_points, s.poses, s.grid_placements);
   im.assembly = snap.assembly;
@@ -418,16 +442,16 @@ void FlowSimulation::resume(const Restart& r) {
   const auto fail = [&](const std::string& what) {
     throw ConfigError(fmt::format("{}: the restart data do not fit this case: {}", case_.file, what));
   };
-  if (r.block_points.size() != im.meshes.size())
-    fail(fmt::format("{} blocks saved, {} in the case", r.block_points.size(), im.meshes.size()));
-  for (std::size_t b = 0; b < im.meshes.size(); ++b)
-    if (r.block_points[b].size() != im.meshes[b].points().size())
-      fail(fmt::format("block '{}' has {} points, {} saved", case_.blocks[b].name,
-                       im.meshes[b].points().size(), r.block_points[b].size()));
-  if (r.poses.size() != im.meshes.size()) fail("a pose per block");
-  if (r.grid_placements.size() != (im.grid ? im.meshes.size() : 0u))
+  const std::size_t n = case_.blocks.size();
+  if (r.block_points.size() != n) fail(fmt::format("{} blocks saved, {} in the case", r.block_points.size(), n));
+  for (std::size_t b = 0; b < n; ++b)
+    if (r.block_points[b].size() != im.block(b).points().size())
+      fail(fmt::format("block '{}' has {} points, {} saved", case_.blocks[b].name, im.block(b).points().size(),
+                       r.block_points[b].size()));
+  if (r.poses.size() != n) fail("a pose per block");
+  if (r.grid_placements.size() != (im.grid ? n : 0u))
     fail(fmt::format("{} overset placements saved for {} overset blocks", r.grid_placements.size(),
-                     im.grid ? im.meshes.size() : 0u));
+                     im.grid ? n : 0u));
   const mesh::Mesh& m = im.join.mesh;
   const auto n_cells = static_cast<std::size_t>(m.n_cells()), n_faces = static_cast<std::size_t>(m.n_faces());
   if (r.state.velocity.size() != n_cells || r.state.pressure.size() != n_cells || r.state.flux.size() != n_faces)

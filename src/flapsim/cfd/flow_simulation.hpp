@@ -54,8 +54,9 @@ class FlowSimulation {
   /// the blocks at the case's start time and assembles them. `driven`: names of blocks whose pose
   /// the client sets at every advance() (ConfigError for an unknown name, a static background of
   /// an overset case, or a deforming block); `initial`: their poses at the start time (identity,
-  /// the block as meshed, for those not listed).
-  explicit FlowSimulation(const FlowCase& c, const std::vector<std::string>& driven = {},
+  /// the block as meshed, for those not listed). The case's meshes move into the simulation
+  /// (pass a copy to keep them): it holds one copy of each.
+  explicit FlowSimulation(FlowCase c, const std::vector<std::string>& driven = {},
                           std::span<const BlockPose> initial = {});
   ~FlowSimulation();
   FlowSimulation(const FlowSimulation&) = delete;
@@ -139,7 +140,8 @@ class FlowSimulation {
   std::unique_ptr<Impl> impl_;
 
   void distribute(int ranks);
-  void place_blocks(double t, std::span<const BlockPose> poses);
+  bool placement(std::size_t b, double t, std::span<const BlockPose> given, mesh::RigidPose& pose) const;
+  void place_blocks(double t, std::span<const BlockPose> poses, std::vector<mesh::Vec3>* union_points);
   void put_blocks(const std::vector<std::vector<mesh::Vec3>>& points, const std::vector<mesh::RigidPose>& poses,
                   const std::vector<overset::OversetGrid::RigidPlacement>& placements);
   /// The state as Restart holds it, the solver's geometry included (save) or not (restart files).

@@ -71,7 +71,7 @@ nlohmann::json parallel_summary(const parallel::PartitionQuality& q) {
 /// One flow run into its directory: the simulation, its files and the run's tallies.
 class FlowRun {
  public:
-  FlowRun(FlowCase& c, const fs::path& dir, bool restart);
+  FlowRun(FlowCase c, const fs::path& dir, bool restart);
   nlohmann::json run(const FlowProgress& progress);
 
  private:
@@ -85,7 +85,6 @@ class FlowRun {
   void write_checkpoint(long step);
   long resume(const CheckpointReader& in);  ///< the step the checkpoint was written at
 
-  FlowCase& c_;
   fs::path dir_;
   // Whether this rank writes the files (rank 0 of a parallel run; the others compute the same
   // fields and write nothing).
@@ -93,6 +92,7 @@ class FlowRun {
   Clock::time_point wall_start_ = Clock::now();
   double wall_before_ = 0.0;  ///< wall time of the run before its restart
   FlowSimulation sim_;
+  const FlowCase& c_ = sim_.flow_case();  // the case, its meshes moved into the simulation
   FlowFieldWriter fields_;
   nlohmann::json summary_;
   std::ofstream residuals_, forces_;
@@ -110,8 +110,9 @@ class FlowRun {
   long max_chained_donors_ = 0;  // over the run's assemblies
 };
 
-FlowRun::FlowRun(FlowCase& c, const fs::path& dir, bool restart)
-    : c_(c), dir_(dir), sim_(c), fields_(dir, sim_, writer_), coefficients_(c.forces.reference_velocity > 0.0) {
+FlowRun::FlowRun(FlowCase case_in, const fs::path& dir, bool restart)
+    : dir_(dir), sim_(std::move(case_in)), fields_(dir, sim_, writer_), coefficients_(c_.forces.reference_velocity > 0.0) {
+  const FlowCase& c = c_;
   const mesh::Mesh& m = sim_.mesh();
   const fvm::FlowSolver& solver = sim_.solver();
   summary_["case"] = c.file;
@@ -401,7 +402,7 @@ nlohmann::json FlowRun::run_unsteady(const FlowProgress& progress) {
 
 }  // namespace
 
-nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const FlowProgress& progress,
+nlohmann::json run_flow_case(FlowCase c, const std::string& dir_name, const FlowProgress& progress,
                              const FlowRunOptions& options) {
   const fs::path dir(dir_name);
   std::error_code ec;
@@ -409,7 +410,7 @@ nlohmann::json run_flow_case(FlowCase& c, const std::string& dir_name, const Flo
     throw IoError(fmt::format("{}: no {} to restart from", dir_name, kCheckpoint));
   fs::create_directories(dir / "fields", ec);
   if (ec) throw IoError(fmt::format("{}: cannot create the run directory: {}", dir_name, ec.message()));
-  FlowRun run(c, dir, options.restart);
+  FlowRun run(std::move(c), dir, options.restart);
   return run.run(progress);
 }
 

@@ -28,8 +28,8 @@ struct FlowRunOptions {
 
 /// Runs the case into `dir` and returns the summary. Rethrows the error of a failed run after
 /// writing the summary and the last finite fields; InterruptedError after a SIGINT or SIGTERM
-/// (a restart file and an "interrupted" summary written).
-nlohmann::json run_flow_case(FlowCase& c, const std::string& dir, const FlowProgress& progress = {},
+/// (a restart file and an "interrupted" summary written). The case's meshes move into the run.
+nlohmann::json run_flow_case(FlowCase c, const std::string& dir, const FlowProgress& progress = {},
                              const FlowRunOptions& options = {});
 
 }  // namespace flapsim::cfd::io
