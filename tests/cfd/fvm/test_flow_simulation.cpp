@@ -86,6 +86,34 @@ TEST(FlowSimulation, RestoredOversetSnapshotRepeatsTheNextStepsToTheLastBit) {
   EXPECT_GT(std::abs(a.total().x()), 0.0);
 }
 
+TEST(FlowSimulation, HoldsOneCopyOfEachMeshAndTheCaseNone) {
+  // Overset: the union (the solver's) and the grid's block meshes; the case's meshes moved in.
+  FlowSimulation overset(coarse_moving_cylinder());
+  for (const auto& b : overset.flow_case().blocks) EXPECT_EQ(b.mesh.n_cells(), 0);
+  const std::size_t blocks = overset.block_mesh(0).memory_bytes() + overset.block_mesh(1).memory_bytes();
+  EXPECT_NE(&overset.block_mesh(0), &overset.mesh());
+  EXPECT_LT(overset.mesh_memory_bytes(), overset.mesh().memory_bytes() + 2 * blocks);
+  // A single block is its union: no second copy.
+  FlowSimulation single(load_flow_case(kCases + "cavity_re100.yaml", {{"blocks.cavity.generate.cells", "[8, 8]"}}));
+  EXPECT_EQ(&single.block_mesh(0), &single.mesh());
+  EXPECT_EQ(single.mesh_memory_bytes(), single.mesh().memory_bytes());
+}
+
+TEST(FlowSimulation, VorticityIsTheCurlOfTheVelocityGradient) {
+  FlowSimulation sim(coarse_moving_cylinder());
+  advance(sim, 2);
+  const auto grad = sim.solver().velocity_gradient(sim.state());  // row k: grad u_k
+  const auto w = sim.solver().vorticity(sim.state());
+  ASSERT_EQ(w.size(), grad.size());
+  double largest = 0.0;
+  for (std::size_t c = 0; c < w.size(); ++c) {
+    const auto& g = grad[c];
+    EXPECT_EQ(w[c], Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1))) << "cell " << c;
+    largest = std::max(largest, w[c].norm());
+  }
+  EXPECT_GT(largest, 0.0);
+}
+
 TEST(FlowSimulation, DrivenPosesGiveThePrescribedMotionsFlow) {
   const FlowCase prescribed = coarse_moving_cylinder();
   const BlockMotion motion = prescribed.blocks[1].motion;

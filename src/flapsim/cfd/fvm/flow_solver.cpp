@@ -83,7 +83,7 @@ struct FlowSolver::Work {
   std::vector<double> swept;               // this step's swept volumes
   std::vector<double> pc_boundary;
   std::vector<double> divergence;
-  std::vector<Vec3> face_velocity;  // grid velocity per face (empty: static mesh)
+  std::vector<Vec3> face_velocity;  // grid velocity per boundary face (empty: static mesh)
   // Eq. (4.21) interpolation faces of the fringe cells: the face, its cell, and the weights of
   // the cell's donors at the face centroid (parallel to the donor range of the cell).
   std::vector<Index> iface_face, iface_cell, iface_offsets{0};
@@ -99,13 +99,13 @@ struct FlowSolver::Work {
 
 GridMotion move_mesh(mesh::Mesh& m, std::vector<Vec3> new_points, double dt) {
   GridMotion motion;
-  std::vector<Vec3> old_centroids(static_cast<std::size_t>(m.n_faces()));
-  for (Index f = 0; f < m.n_faces(); ++f) old_centroids[f] = m.face_centroid(f);
+  const Index ni = m.n_internal_faces();
+  std::vector<Vec3> old_centroids(m.face_centroids().begin() + ni, m.face_centroids().end());
   motion.swept_volumes = mesh::face_swept_volumes(m, m.points(), new_points);
   m.move_points(std::move(new_points));
-  motion.face_velocity.resize(old_centroids.size());
-  for (Index f = 0; f < m.n_faces(); ++f)
-    motion.face_velocity[f] = (m.face_centroid(f) - old_centroids[f]) / dt;
+  motion.boundary_face_velocity.resize(old_centroids.size());
+  for (std::size_t b = 0; b < old_centroids.size(); ++b)
+    motion.boundary_face_velocity[b] = (m.face_centroid(ni + static_cast<Index>(b)) - old_centroids[b]) / dt;
   return motion;
 }
 
@@ -584,7 +584,7 @@ void FlowSolver::update_boundary_values(FlowState& s, double t, bool pressure_on
       }
       if (pressure_only) continue;
       Vec3 ub = Vec3::Zero();
-      const Vec3 ug = gv.empty() ? Vec3::Zero() : gv[f];
+      const Vec3 ug = gv.empty() ? Vec3::Zero() : gv[b];
       switch (bc.type) {
         case BcType::velocity_inlet:
           if (bc.velocity) ub = bc.velocity(xf, t);
@@ -1329,10 +1329,10 @@ IterationReport FlowSolver::advance(FlowState& s, double dt, const GridMotion* m
       throw ConfigError(fmt::format("grid motion: {} swept volumes for {} faces",
                                     motion->swept_volumes.size(), m.n_faces()));
     FvGeometry::rebuild(m, model_.discretisation.skewness_limit, geometry_);
-    if (motion->face_velocity.size() != static_cast<std::size_t>(m.n_faces()))
-      throw ConfigError(fmt::format("grid motion: {} face velocities for {} faces",
-                                    motion->face_velocity.size(), m.n_faces()));
-    w.face_velocity = motion->face_velocity;
+    if (motion->boundary_face_velocity.size() != static_cast<std::size_t>(m.n_faces() - m.n_internal_faces()))
+      throw ConfigError(fmt::format("grid motion: {} face velocities for {} boundary faces",
+                                    motion->boundary_face_velocity.size(), m.n_faces() - m.n_internal_faces()));
+    w.face_velocity = motion->boundary_face_velocity;
     const bool second = w.tc.c2 != 0.0 && s.swept_old.size() == motion->swept_volumes.size();
     for (Index f = 0; f < m.n_faces(); ++f) {
       double sw = w.tc.c0 * motion->swept_volumes[f];
@@ -1429,9 +1429,8 @@ std::vector<Vec3> FlowSolver::pressure_gradient(const FlowState& s) const {
   return grad;
 }
 
-std::vector<Mat3> FlowSolver::velocity_gradient(const FlowState& s) const {
+void FlowSolver::for_velocity_gradient(const FlowState& s, const std::function<void(int, std::span<const Vec3>)>& use) const {
   const Index nc = mesh_.n_cells();
-  std::vector<Mat3> out(static_cast<std::size_t>(nc), Mat3::Zero());
   std::vector<double> phi(static_cast<std::size_t>(nc)), bnd(s.boundary_velocity.size()), ib(immersed_.size());
   std::vector<Vec3> grad, prev;
   for (int k = 0; k < mesh_.dimension(); ++k) {
@@ -1440,9 +1439,29 @@ std::vector<Mat3> FlowSolver::velocity_gradient(const FlowState& s) const {
     for (std::size_t i = 0; i < ib.size(); ++i) ib[i] = immersed_velocity_[i][k];
     grad.assign(static_cast<std::size_t>(nc), Vec3::Zero());
     gradient(phi, bnd, grad, prev, ib);
-    for (Index c = 0; c < nc; ++c) out[c].row(k) = grad[c].transpose();
+    use(k, grad);
   }
+}
+
+std::vector<Mat3> FlowSolver::velocity_gradient(const FlowState& s) const {
+  std::vector<Mat3> out(static_cast<std::size_t>(mesh_.n_cells()), Mat3::Zero());
+  for_velocity_gradient(s, [&](int k, std::span<const Vec3> grad) {
+    for (std::size_t c = 0; c < out.size(); ++c) out[c].row(k) = grad[c].transpose();
+  });
   return out;
+}
+
+std::vector<Vec3> FlowSolver::vorticity(const FlowState& s) const {
+  std::vector<Vec3> w(static_cast<std::size_t>(mesh_.n_cells()), Vec3::Zero());
+  // curl u from grad u_k, component by component (the same sums as from the whole tensor).
+  for_velocity_gradient(s, [&](int k, std::span<const Vec3> g) {
+    for (std::size_t c = 0; c < w.size(); ++c) {
+      if (k == 0) w[c][1] += g[c][2], w[c][2] -= g[c][1];
+      else if (k == 1) w[c][0] -= g[c][2], w[c][2] += g[c][0];
+      else w[c][0] += g[c][1], w[c][1] -= g[c][0];
+    }
+  });
+  return w;
 }
 
 std::size_t FlowSolver::memory_bytes() const {

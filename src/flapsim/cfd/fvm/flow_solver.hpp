@@ -39,14 +39,16 @@ struct IterationReport {
 };
 
 /// Grid motion of one time step: the volume each face swept from the old to the new node
-/// positions (Eq. 4.5) and each face centroid's velocity (walls move with it).
+/// positions (Eq. 4.5) and each boundary face centroid's velocity (walls move with it; interior
+/// faces need only their swept volumes).
 struct GridMotion {
   std::vector<double> swept_volumes;
-  std::vector<Vec3> face_velocity;
+  std::vector<Vec3> boundary_face_velocity;  ///< boundary face f - n_internal_faces()
 };
 
 /// Moves the mesh to `new_points` (MeshError, mesh unchanged, if a cell would invert) and
-/// returns the step's grid motion: swept volumes (Eq. 4.5) and face-centroid velocities over dt.
+/// returns the step's grid motion: swept volumes (Eq. 4.5) and boundary face-centroid velocities
+/// over dt.
 GridMotion move_mesh(mesh::Mesh& mesh, std::vector<Vec3> new_points, double dt);
 
 /// A face between a hidden cell of an immersed solid and an active cell (overset::BlockSpec::
@@ -134,6 +136,8 @@ class FlowSolver {
   std::vector<Vec3> pressure_gradient(const FlowState& state) const;
   /// Velocity gradient (row k: grad u_k) per cell.
   std::vector<Mat3> velocity_gradient(const FlowState& state) const;
+  /// Vorticity curl u per cell (of velocity_gradient, without storing the whole tensor).
+  std::vector<Vec3> vorticity(const FlowState& state) const;
   /// Bytes held by the solver's operators and work arrays (memory per cell report).
   std::size_t memory_bytes() const;
   std::string linear_solver_names() const;
@@ -189,6 +193,9 @@ class FlowSolver {
   /// One non-orthogonal corrector's explicit face fluxes (work_->nonorth_flux) and their sources
   /// in the pressure correction's right-hand side.
   void add_non_orthogonal_flux(Index pin, bool loose);
+
+  /// Calls use(k, grad u_k) for each velocity component in turn.
+  void for_velocity_gradient(const FlowState& s, const std::function<void(int, std::span<const Vec3>)>& use) const;
 
   const mesh::Mesh& mesh_;
   FlowModel model_;

@@ -19,24 +19,23 @@ void FlowFieldWriter::write(long index, double series_value) {
     return;
   }
   const fvm::FlowState& state = sim_.state();
-  const auto grad = sim_.solver().velocity_gradient(state);
+  const std::vector<mesh::Vec3> vorticity = sim_.solver().vorticity(state);
   const auto& cp = sim_.solver().overset();
   for (int b = 0; b < sim_.n_blocks(); ++b) {
     const mesh::Mesh& bm = sim_.block_mesh(b);
     const Index off = sim_.blocks_union().cell_offsets[static_cast<std::size_t>(b)];
     CellField u{"velocity", 3, {}}, p{"pressure", 1, {}}, w{"vorticity", 3, {}}, st{"status", 1, {}};
+    const auto n = static_cast<std::size_t>(bm.n_cells());
+    u.values.reserve(3 * n), p.values.reserve(n), w.values.reserve(3 * n), st.values.reserve(n);
     for (Index cell = 0; cell < bm.n_cells(); ++cell) {
       const Index g = off + cell;
       for (int k = 0; k < 3; ++k) u.values.push_back(state.velocity[g][k]);
       p.values.push_back(state.pressure[g]);
-      const auto& gr = grad[g];  // row k: grad u_k
-      w.values.push_back(gr(2, 1) - gr(1, 2));
-      w.values.push_back(gr(0, 2) - gr(2, 0));
-      w.values.push_back(gr(1, 0) - gr(0, 1));
+      for (int k = 0; k < 3; ++k) w.values.push_back(vorticity[g][k]);
       st.values.push_back(cp.empty() ? 1.0 : static_cast<double>(cp.status[g]));
     }
     const std::string name = file_name(b, index);
-    const CellField fields[] = {u, p, w, st};
+    const CellField fields[] = {std::move(u), std::move(p), std::move(w), std::move(st)};
     write_vtu(dir_ / name, bm, fields);
     pvd_[static_cast<std::size_t>(b)].add(series_value, name);
   }

@@ -15,6 +15,7 @@
 #include "flapsim/cfd/io/flow_fields.hpp"
 #include "flapsim/cfd/parallel/communicator.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/process_memory.hpp"
 #include "flapsim/core/stopwatch.hpp"
 #include "flapsim/io/csv_recorder.hpp"
 #include "flapsim/io/interrupt.hpp"
@@ -254,6 +255,8 @@ nlohmann::json FlowRun::finish(const std::string& status, const fvm::IterationRe
   }
   summary_["wall_time_s"] = wall_before_ + seconds_since(wall_start_);
   summary_["time_linear_solve_s"] = sim_.solver().linear_solve_seconds();
+  // All included (libraries, solver, meshes, output buffers); a parallel run: rank 0's.
+  summary_["peak_resident_bytes"] = peak_resident_bytes();
   if (!writer_) return summary_;
   std::ofstream out(dir_ / "summary.json");
   out << summary_.dump(2) << "\n";

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -390,14 +391,14 @@ void write_vtu(const std::filesystem::path& file, const mesh::Mesh& mesh,
   xyz.reserve(3 * mesh.points().size());
   for (const mesh::Vec3& x : mesh.points()) xyz.insert(xyz.end(), {x.x(), x.y(), x.z()});
 
+  // Written array by array: the encoding of one array is in memory at a time, not the file's.
+  std::ofstream os(file, std::ios::binary | std::ios::trunc);
+  if (!os) throw IoError(file.string() + ": cannot open file for writing");
   std::string out;
-  // Reserved up front: the arrays of a large mesh are copied once, not at every growth.
-  const std::size_t raw_bytes =
-      8 * (xyz.size() + a.connectivity.size() + a.offsets.size() + a.faces.size() +
-           a.faceoffsets.size()) + a.types.size();
-  std::size_t field_bytes = 0;
-  for (const CellField& f : fields) field_bytes += 8 * f.values.size();
-  out.reserve((raw_bytes + field_bytes) / 3 * 4 + 4096);
+  const auto flush = [&] {
+    os.write(out.data(), static_cast<std::streamsize>(out.size()));
+    out.clear();
+  };
   out += "<?xml version=\"1.0\"?>\n<!-- written by flapsim: mesh '" + xml_escape(mesh.name()) +
          "' -->\n";
   out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
@@ -407,23 +408,30 @@ void write_vtu(const std::filesystem::path& file, const mesh::Mesh& mesh,
          std::to_string(mesh.n_cells()) + "\">\n";
   out += "      <Points>\n";
   append_array<double>(out, "Float64", "Points", 3, xyz);
+  flush();
   out += "      </Points>\n      <Cells>\n";
   append_array<std::int64_t>(out, "Int64", "connectivity", 1, a.connectivity);
+  flush();
   append_array<std::int64_t>(out, "Int64", "offsets", 1, a.offsets);
   append_array<std::uint8_t>(out, "UInt8", "types", 1, a.types);
   if (a.has_polyhedra) {
     append_array<std::int64_t>(out, "Int64", "faces", 1, a.faces);
+    flush();
     append_array<std::int64_t>(out, "Int64", "faceoffsets", 1, a.faceoffsets);
   }
   out += "      </Cells>\n";
   if (!fields.empty()) {
     out += "      <CellData>\n";
-    for (const CellField& f : fields)
+    for (const CellField& f : fields) {
       append_array<double>(out, "Float64", f.name, f.components, f.values);
+      flush();
+    }
     out += "      </CellData>\n";
   }
   out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  detail::write_file_bytes(file, out);
+  flush();
+  os.flush();
+  if (!os) throw IoError(file.string() + ": write failed");
 }
 
 PvdWriter::PvdWriter(std::filesystem::path pvd_file) : path_(std::move(pvd_file)) { rewrite(); }
