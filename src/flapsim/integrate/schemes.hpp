@@ -16,7 +16,15 @@
 
 #include <array>
 #include <concepts>
-#include <boost/numeric/odeint.hpp>
+// The steppers used, not <boost/numeric/odeint.hpp>: that header pulls in every stepper, uBLAS
+// and the multiprecision adaptors, about 250 000 lines in every file that includes this one.
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/dense_output_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation/generation_dense_output_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation/generation_runge_kutta_dopri5.hpp>
+#include <boost/numeric/odeint/stepper/generation/make_dense_output.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <string>
 
 namespace flapsim::integrate {
