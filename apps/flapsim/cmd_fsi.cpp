@@ -46,7 +46,7 @@ void register_fsi(CLI::App& app) {
                    c.wing ? "3D wing" : "section", c.wing_block, cells, scheme, c.end_time - c.flow.start_time,
                    c.time_step);
     }
-    const auto s = fsi::io::run_fsi_case(c, dir, [quiet](const std::string& line) {
+    const auto s = fsi::io::run_fsi_case(std::move(c), dir, [quiet](const std::string& line) {
       if (!quiet) std::cerr << line << "\n";
     }, !args->restart.empty());
     if (!quiet) {

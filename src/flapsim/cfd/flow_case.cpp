@@ -1,6 +1,7 @@
 #include "flapsim/cfd/flow_case.hpp"
 
 #include <filesystem>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -153,6 +154,14 @@ fvm::BoundaryCondition parse_boundary(const Node& b, int dim) {
 }
 
 }  // namespace
+
+FlowCase take_meshes(FlowCase& c) {
+  std::vector<mesh::Mesh> meshes;
+  for (auto& b : c.blocks) meshes.push_back(std::exchange(b.mesh, mesh::Mesh{}));
+  FlowCase out = c;
+  for (std::size_t b = 0; b < meshes.size(); ++b) out.blocks[b].mesh = std::move(meshes[b]);
+  return out;
+}
 
 FlowCase load_flow_case(const std::string& file,
                         const std::map<std::string, std::string>& overrides) {

@@ -50,6 +50,11 @@ struct FlowCase {
   std::vector<Probe> probes;
 };
 
+/// A copy of `c` that takes its blocks' meshes, which `c` no longer holds (every other setting
+/// stays): for a client that hands the flow to a FlowSimulation and keeps reading the case,
+/// without a second copy of the meshes.
+FlowCase take_meshes(FlowCase& c);
+
 /// Loads and validates a flow case; unknown keys, bad values, unreadable meshes, patches without
 /// a condition and conditions for unknown patches are ConfigError / IoError / MeshError naming
 /// the file, line and key.

@@ -86,7 +86,7 @@ long resume(const cfd::io::CheckpointReader& in, cfd::FlowSimulation& sim, Pitch
 
 }  // namespace
 
-nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiProgress& progress, bool restart) {
+nlohmann::json run_fsi_case(FsiCase c, const std::string& dir, const FsiProgress& progress, bool restart) {
   const auto wall_start = Clock::now();
   const fs::path checkpoint = fs::path(dir) / kCheckpoint;
   if (restart && !fs::exists(checkpoint))
@@ -121,7 +121,7 @@ nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiP
     if (const auto p = body->prescribed_pitch(t0)) init = {p->value, p->rate};
     const int block = c.wing_block_index;
     const cfd::BlockPose initial_pose{block, body->pose(t0, init.theta)};
-    sim_ptr = std::make_unique<cfd::FlowSimulation>(c.flow, std::vector<std::string>{c.wing_block},
+    sim_ptr = std::make_unique<cfd::FlowSimulation>(cfd::take_meshes(c.flow), std::vector<std::string>{c.wing_block},
                                                     std::span<const cfd::BlockPose>(&initial_pose, 1));
     coupling_ptr = std::make_unique<PitchCoupling>(*body, c.coupling, *sim_ptr, block, c.wing_parts, init);
   } catch (const Error& e) {

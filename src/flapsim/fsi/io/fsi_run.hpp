@@ -22,8 +22,9 @@ using FsiProgress = std::function<void(const std::string& line)>;
 
 /// Runs the case into `dir` and returns the summary; rethrows a failure after writing it
 /// (InterruptedError after SIGINT or SIGTERM, a restart file written). `restart`: continue the
-/// run in `dir` from its checkpoint.h5 (the same case; a later end time may be set).
-nlohmann::json run_fsi_case(const FsiCase& c, const std::string& dir, const FsiProgress& progress = {},
+/// run in `dir` from its checkpoint.h5 (the same case; a later end time may be set). The flow
+/// case's meshes move into the run.
+nlohmann::json run_fsi_case(FsiCase c, const std::string& dir, const FsiProgress& progress = {},
                             bool restart = false);
 
 }  // namespace flapsim::fsi::io
