@@ -12,6 +12,8 @@ endif()
 option(FLAPSIM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FLAPSIM_BUILD_TESTS "Build the test suite" ON)
 option(FLAPSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(FLAPSIM_BUILD_CFD_VALIDATION
+  "Build the long flow and 3D-wing validation executables (label cfd_validation; CI's sanitizer phase skips them)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -53,11 +53,13 @@ flapsim_cfd_test_module(fsi fsi/test_pitching_section.cpp fsi/test_pitching_wing
                         fsi/test_section_qs.cpp)
 target_link_libraries(flapsim_fsi_tests PRIVATE flapsim_fsi)
 # The 3D wing driven by the flow: minutes of 3D flow, with the long validation runs.
-add_executable(flapsim_fsi_wing_tests fsi/test_wing_coupling.cpp)
-target_link_libraries(flapsim_fsi_wing_tests PRIVATE flapsim_fsi flapsim_warnings GTest::gtest_main)
-target_compile_definitions(flapsim_fsi_wing_tests PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(flapsim_fsi_wing_tests TEST_PREFIX "fsi_wing." DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS "cfd_validation;validation" TIMEOUT 900)
+if(FLAPSIM_BUILD_CFD_VALIDATION)
+  add_executable(flapsim_fsi_wing_tests fsi/test_wing_coupling.cpp)
+  target_link_libraries(flapsim_fsi_wing_tests PRIVATE flapsim_fsi flapsim_warnings GTest::gtest_main)
+  target_compile_definitions(flapsim_fsi_wing_tests PRIVATE FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(flapsim_fsi_wing_tests TEST_PREFIX "fsi_wing." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "cfd_validation;validation" TIMEOUT 900)
+endif()
 # QS calibration (issue 12): fits that recover known coefficients, refuse what cannot be fitted.
 flapsim_cfd_test_module(calibrate calibrate/test_qs_fit.cpp calibrate/test_calibration_case.cpp)
 target_link_libraries(flapsim_calibrate_tests PRIVATE flapsim_calibrate)
@@ -75,9 +77,11 @@ set_tests_properties(cfd_parallel.two_ranks PROPERTIES LABELS cfd_parallel PROCE
   # Sanitizer builds: see tests/lsan.supp (Open MPI's event-loop thread under mpirun).
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0")
 # Flow solver against published benchmarks (Ghia et al. 1982, Schaefer & Turek 1996): the long runs.
-add_executable(flapsim_cfd_validation_tests validation/test_flow_validation.cpp)
-target_link_libraries(flapsim_cfd_validation_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)
-target_compile_definitions(flapsim_cfd_validation_tests PRIVATE
-  FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(flapsim_cfd_validation_tests TEST_PREFIX "cfd_validation." DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS "cfd_validation;validation" TIMEOUT 900)
+if(FLAPSIM_BUILD_CFD_VALIDATION)
+  add_executable(flapsim_cfd_validation_tests validation/test_flow_validation.cpp)
+  target_link_libraries(flapsim_cfd_validation_tests PRIVATE flapsim flapsim_cfd flapsim_warnings GTest::gtest_main)
+  target_compile_definitions(flapsim_cfd_validation_tests PRIVATE
+    FLAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLAPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(flapsim_cfd_validation_tests TEST_PREFIX "cfd_validation." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "cfd_validation;validation" TIMEOUT 900)
+endif()
