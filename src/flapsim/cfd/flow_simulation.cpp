@@ -399,8 +399,7 @@ FlowSimulation::Restart FlowSimulation::capture(bool with_geometry) {
   im.solver->exchange_faces(state_);  // a parallel run's face values, whole on every rank
   Restart r;
   r.state = state_;
-  r.memory = im.solver->memory();
-  if (!with_geometry) r.memory.geometry = fvm::FvGeometry{};  // rebuilt from the placement on resume
+  r.memory = im.solver->memory(with_geometry);  // without: rebuilt from the placement on resume
   for (std::size_t b = 0; b < case_.blocks.size(); ++b) {
     const auto pts = im.points_of(im.join.mesh.points(), b);
     r.block_points.emplace_back(pts.begin(), pts.end());

@@ -162,9 +162,9 @@ FlowSolver::FlowSolver(const mesh::Mesh& m, FlowModel model)
 
 FlowSolver::~FlowSolver() = default;
 
-FlowSolver::Memory FlowSolver::memory() const {
+FlowSolver::Memory FlowSolver::memory(bool with_geometry) const {
   const Work& w = *work_;
-  Memory m{geometry_, {w.grad_u[0], w.grad_u[1], w.grad_u[2]}, w.grad_p, w.grad_pc,
+  Memory m{with_geometry ? geometry_ : FvGeometry{}, {w.grad_u[0], w.grad_u[1], w.grad_u[2]}, w.grad_p, w.grad_pc,
            w.relaxation_memory, w.iface_velocity_flux, w.pc, w.x};
   return m;
 }

@@ -122,7 +122,9 @@ class FlowSolver {
     std::vector<double> relaxation_memory, iface_velocity_flux;
     Eigen::VectorXd pc, x;
   };
-  Memory memory() const;
+  /// The memory; without the geometry (`with_geometry` false: a restart file's, which rebuilds it
+  /// from the placement) its copy is not made.
+  Memory memory(bool with_geometry = true) const;
   /// Returns to a saved memory. The mesh (and the overset coupling, set_overset()) must be
   /// back at the saved placement first; ConfigError for a memory of another mesh.
   void restore(const Memory& memory);
