@@ -9,19 +9,15 @@
 // Counters: us_per_cell_step, and for the overset run the motion+assembly share.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <memory>
 
 #include "flapsim/cfd/flow_case.hpp"
 #include "flapsim/cfd/flow_simulation.hpp"
 #include "flapsim/cfd/fvm/flow_solver.hpp"
-#include "flapsim/cfd/mesh/mesh_union.hpp"
-#include "flapsim/cfd/mesh/motion.hpp"
 #include "flapsim/cfd/mesh/structured.hpp"
 
 using namespace flapsim::cfd;
 using namespace flapsim::cfd::fvm;
-using mesh::Index;
 using mesh::Mesh;
 
 namespace {
@@ -98,10 +94,10 @@ void MovingOversetStep(benchmark::State& state) {
   use_pressure_solver(c.model, static_cast<int>(state.range(0)));  // as in CavityStep
   const double dt = c.time_step;
   const int outer = c.model.coupling.max_outer_iterations;
-  flapsim::cfd::FlowSimulation sim(std::move(c));
+  FlowSimulation sim(std::move(c));
   double motion_s = 0.0, flow_s = 0.0;
   for (auto _ : state) {
-    const flapsim::cfd::StepReport r = sim.advance(sim.time() + dt, dt);
+    const StepReport r = sim.advance(sim.time() + dt, dt);
     motion_s += r.motion_assembly_seconds;
     flow_s += r.flow_seconds;
   }

@@ -1453,12 +1453,13 @@ std::vector<Mat3> FlowSolver::velocity_gradient(const FlowState& s) const {
 
 std::vector<Vec3> FlowSolver::vorticity(const FlowState& s) const {
   std::vector<Vec3> w(static_cast<std::size_t>(mesh_.n_cells()), Vec3::Zero());
-  // curl u from grad u_k, component by component (the same sums as from the whole tensor).
+  // curl u from grad u_k, component by component: u_k adds d_j u_k to w_i and takes d_i u_k from
+  // w_j, (k, i, j) cyclic (the same sums as from the whole tensor).
   for_velocity_gradient(s, [&](int k, std::span<const Vec3> g) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
     for (std::size_t c = 0; c < w.size(); ++c) {
-      if (k == 0) w[c][1] += g[c][2], w[c][2] -= g[c][1];
-      else if (k == 1) w[c][0] -= g[c][2], w[c][2] += g[c][0];
-      else w[c][0] += g[c][1], w[c][1] -= g[c][0];
+      w[c][i] += g[c][j];
+      w[c][j] -= g[c][i];
     }
   });
   return w;

@@ -399,6 +399,10 @@ void write_vtu(const std::filesystem::path& file, const mesh::Mesh& mesh,
     os.write(out.data(), static_cast<std::streamsize>(out.size()));
     out.clear();
   };
+  const auto put_array = [&](const char* type, const std::string& name, int components, const auto& values) {
+    append_array<typename std::decay_t<decltype(values)>::value_type>(out, type, name, components, values);
+    flush();
+  };
   out += "<?xml version=\"1.0\"?>\n<!-- written by flapsim: mesh '" + xml_escape(mesh.name()) +
          "' -->\n";
   out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
@@ -407,25 +411,19 @@ void write_vtu(const std::filesystem::path& file, const mesh::Mesh& mesh,
   out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.n_points()) + "\" NumberOfCells=\"" +
          std::to_string(mesh.n_cells()) + "\">\n";
   out += "      <Points>\n";
-  append_array<double>(out, "Float64", "Points", 3, xyz);
-  flush();
+  put_array("Float64", "Points", 3, xyz);
   out += "      </Points>\n      <Cells>\n";
-  append_array<std::int64_t>(out, "Int64", "connectivity", 1, a.connectivity);
-  flush();
-  append_array<std::int64_t>(out, "Int64", "offsets", 1, a.offsets);
-  append_array<std::uint8_t>(out, "UInt8", "types", 1, a.types);
+  put_array("Int64", "connectivity", 1, a.connectivity);
+  put_array("Int64", "offsets", 1, a.offsets);
+  put_array("UInt8", "types", 1, a.types);
   if (a.has_polyhedra) {
-    append_array<std::int64_t>(out, "Int64", "faces", 1, a.faces);
-    flush();
-    append_array<std::int64_t>(out, "Int64", "faceoffsets", 1, a.faceoffsets);
+    put_array("Int64", "faces", 1, a.faces);
+    put_array("Int64", "faceoffsets", 1, a.faceoffsets);
   }
   out += "      </Cells>\n";
   if (!fields.empty()) {
     out += "      <CellData>\n";
-    for (const CellField& f : fields) {
-      append_array<double>(out, "Float64", f.name, f.components, f.values);
-      flush();
-    }
+    for (const CellField& f : fields) put_array("Float64", f.name, f.components, f.values);
     out += "      </CellData>\n";
   }
   out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
